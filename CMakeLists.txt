@@ -7,6 +7,7 @@ option(SPAPLAN_BUILD_BENCH "Build the Google Benchmark targets in bench/" OFF)
 option(SPAPLAN_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(SPAPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPAPLAN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SPAPLAN_CCACHE "Compile through ccache when it is installed" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -14,6 +15,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# ccache keyed on paths relative to this source tree and not on the build
+# folder, so a fresh clone elsewhere (CI's) reuses what an earlier build of
+# the same sources compiled (docs/reliability.md, "CI time").
+if(SPAPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SPAPLAN_CCACHE_PROGRAM ccache)
+  if(SPAPLAN_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+        ${SPAPLAN_CCACHE_PROGRAM})
+  endif()
 endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
