@@ -73,13 +73,10 @@ int run_replan(const ReplanArgs& a) {
       std::cerr << "internal error: " << r.message << "\n";
       return kInternal;
     }
-    if (r.status == schedule::Status::Infeasible) {
-      std::cerr << "infeasible: " << r.message << "\n";
-      return kInfeasible;
-    }
-    std::cerr << "error: " << r.message << "\n";
-    if (r.status == schedule::Status::Interrupted) return kInterrupted;
-    return r.status == schedule::Status::Error ? kBadInput : kInfeasible;
+    schedule::SolveResult none;
+    none.status = r.status;
+    none.message = r.message;
+    return report_no_plan(p, a.method, none, a.output, std::cerr);
   }
   schedule::Plan& plan = *r.plan;
   if (!r.unchanged) {

@@ -76,15 +76,7 @@ int run_solve(const SolveArgs& a) {
 
   install_sigint_handler();
   schedule::SolveResult r = planner->solve(p, opts, stop);
-  if (!r.plan) {
-    if (r.status == schedule::Status::Infeasible) {
-      std::cerr << "infeasible: " << r.message << "\n";
-      return kInfeasible;
-    }
-    std::cerr << "error: " << (r.message.empty() ? "no plan found" : r.message) << "\n";
-    if (r.status == schedule::Status::Interrupted) return kInterrupted;
-    return r.status == schedule::Status::Error ? kBadInput : kInfeasible;
-  }
+  if (!r.plan) return report_no_plan(p, a.method, r, a.output, std::cerr);
   schedule::Plan& plan = *r.plan;
   plan.stats["seconds"] = stop.elapsed();
   if (a.deterministic) drop_wall_clock(plan.stats);

@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "common.hpp"
@@ -31,6 +32,12 @@ void add_verify_command(CLI::App& app, Runner& run) {
                  : a->dot == "assignment" ? mission::DotSemantics::Assignment
                                           : mission::DotSemantics::Completion;
       schedule::Problem p = schedule::bind(m, plan.objective, dot);
+      if (plan.vehicles.empty() && !std::isfinite(plan.cost)) {
+        // The record a solve writes when it found no plan.
+        std::cout << fmt::format("{}: no plan: the file records a solve by {} that found none (status {})\n", a->plan,
+                                 plan.method, schedule::to_string(plan.status));
+        return kVerifyFailed;
+      }
       auto errs = schedule::verify(p, plan);
       if (errs.empty()) {
         std::cout << fmt::format("valid: {} plan of {} ({} cost {:.6g}, `.` as {})\n", plan.method, plan.scenario,

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include <unistd.h>
@@ -28,8 +30,16 @@ void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<d
   os << fmt::format("scenario {}  {}method {}  objective {}  status {}\n", plan.scenario,
                     replanned_at ? fmt::format("replanned at {}  ", *replanned_at) : std::string(), plan.method,
                     mission::to_string(plan.objective), schedule::to_string(plan.status));
-  double gap = plan.cost > 0 ? (plan.cost - plan.lower_bound) / plan.cost : 0.0;
-  os << fmt::format("cost {:.1f}  lower bound {:.1f}  gap {:.2f}%", plan.cost, plan.lower_bound, 100 * gap);
+  // A gap only where a bound was proven and the cost is positive.
+  if (!std::isfinite(plan.lower_bound)) {
+    os << fmt::format("cost {:.1f}  lower bound none  gap none", plan.cost);
+  } else if (plan.cost > 0) {
+    os << fmt::format("cost {:.1f}  lower bound {:.1f}  gap {:.2f}%", plan.cost, plan.lower_bound,
+                      100 * (plan.cost - plan.lower_bound) / plan.cost);
+  } else {
+    os << fmt::format("cost {:.1f}  lower bound {:.1f}  gap {}", plan.cost, plan.lower_bound,
+                      plan.lower_bound >= plan.cost ? "0.00%" : "none");
+  }
   // `exact`: which stage proved the bound.
   if (auto it = plan.stats.find("proved_by"); it != plan.stats.end() && it->is_string())
     os << "  proved by " << it->get<std::string>();
@@ -43,6 +53,40 @@ void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<d
       os << "\n";
     }
   }
+}
+
+int report_no_plan(const schedule::Problem& p, const std::string& method, const schedule::SolveResult& r,
+                   const std::string& output, std::ostream& err) {
+  using schedule::Status;
+  const Status st = r.status;
+  if (st == Status::Infeasible) {
+    err << "infeasible: " << r.message << "\n";
+  } else if (st == Status::Error) {
+    err << "error: " << (r.message.empty() ? "no plan found" : r.message) << "\n";
+  } else {
+    err << fmt::format("no plan found (status {}): {}\n", schedule::to_string(st),
+                       r.message.empty() ? "the solve stopped before it found one; nothing was proven" : r.message);
+  }
+  // Exit 5 only: a script must not read an earlier run's plan as this
+  // run's. Bad input and a proven infeasibility leave an existing file as
+  // it was ("nothing lost", docs/reliability.md).
+  if (!output.empty() && st != Status::Error && st != Status::Infeasible && st != Status::Interrupted) {
+    schedule::Plan rec;
+    rec.scenario = p.m().scenario().name;
+    rec.spec = p.m().scenario().spec;
+    rec.objective = p.cost;
+    rec.dot = p.dot;
+    rec.method = method;
+    rec.cost = std::numeric_limits<double>::infinity();
+    rec.lower_bound = -std::numeric_limits<double>::infinity();  // none claimed
+    rec.status = st;
+    rec.stats = {{"plan_found", false}, {"message", r.message}};
+    write_file_atomic(output, schedule::write_plan_json(rec));
+  }
+  if (st == Status::Infeasible) return kInfeasible;
+  if (st == Status::Interrupted) return kInterrupted;
+  if (st == Status::Error) return kBadInput;
+  return kNoPlan;
 }
 
 void drop_wall_clock(nlohmann::json& stats) {

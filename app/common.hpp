@@ -18,7 +18,24 @@
 namespace spaplan::app {
 
 // Documented in README.md ("Exit codes").
-enum Exit : int { kOk = 0, kVerifyFailed = 1, kBadInput = 2, kInfeasible = 3, kInternal = 4, kInterrupted = 130 };
+// 3 means a proven infeasibility and nothing else; 5 a solve that stopped
+// (or ran out of a budget) before it found a plan, proving nothing.
+enum Exit : int {
+  kOk = 0,
+  kVerifyFailed = 1,
+  kBadInput = 2,
+  kInfeasible = 3,
+  kInternal = 4,
+  kNoPlan = 5,
+  kInterrupted = 130
+};
+
+// A solve that returned no plan: prints why on `err`, and when it merely
+// stopped (exit 5) writes a record of it to `output` when given (a plan
+// file with no vehicles, cost null, its status and the reason); returns the
+// exit code for its status.
+int report_no_plan(const schedule::Problem& p, const std::string& method, const schedule::SolveResult& r,
+                   const std::string& output, std::ostream& err);
 
 // Reads a scenario: a JSON file, or a folder of UxAS messages (imported
 // with the default options; import warnings go to stderr, one line each).

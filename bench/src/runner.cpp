@@ -198,7 +198,7 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
       r.message = fmt::format("plan fails verification ({} violations): {}", errs.size(), errs.front());
     } else {
       r.cost = plan.cost;
-      r.lower_bound = plan.lower_bound;
+      if (std::isfinite(plan.lower_bound)) r.lower_bound = plan.lower_bound;  // else none proven
       r.nodes = nodes_of(plan.stats);
     }
   } else if (res.status != schedule::Status::Error && res.status != schedule::Status::Infeasible &&

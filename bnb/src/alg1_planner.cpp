@@ -53,6 +53,7 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
     sub.cost = p.cost;
     sub.dot = p.dot;
     sub.timed = p.timed;
+    sub.timing_branch_budget = p.timing_branch_budget;
     SearchOptions so;
     so.starts = state;
     if (k > 0) {
@@ -73,7 +74,11 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
     sum.seconds_to_best = stop.elapsed();
     if (!r.best || !r.timing) {
       schedule::SolveResult res;
-      res.status = r.status == schedule::Status::Optimal ? schedule::Status::Error : r.status;
+      // A later segment planned after the earlier segments' myopic choices:
+      // its infeasibility says nothing about the mission's (issue 10).
+      res.status = r.status == schedule::Status::Optimal                    ? schedule::Status::Error
+                   : r.status == schedule::Status::Infeasible && k > 0 ? schedule::Status::Unknown
+                                                                         : r.status;
       res.message = fmt::format("alg1: segment {} of {}: {}", k + 1, segments.size(),
                                 r.message.empty() ? "no plan" : r.message);
       return res;

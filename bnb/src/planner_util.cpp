@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spaplan::bnb::detail {
 
@@ -15,6 +16,7 @@ nlohmann::json stats_json(const SearchStats& s) {
           {"max_depth", s.max_depth},
           {"dominated", s.dominated},
           {"infeasible_leaves", s.infeasible_leaves},
+          {"truncated_leaves", s.truncated_leaves},
           {"root_bound", s.root_bound}};
 }
 
@@ -35,6 +37,9 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
     res.message = method + ": internal error: the plan found has no timing: " + t.reason;
     return res;
   }
+  // A re-timing that hit the timing's budget may be later than the search's
+  // own: the plan stands, a proof of its optimality does not.
+  if (t.truncated && status == schedule::Status::Optimal) status = schedule::Status::Feasible;
   schedule::Plan plan = schedule::make_plan(p, *a, t);
   plan.method = method;
   plan.status = status;
@@ -42,7 +47,7 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
   // The cost is recomputed from the schedule; a proven bound never exceeds it
   // (and equals it when optimal).
   plan.lower_bound = plan.optimal ? plan.cost : std::min(lower_bound, plan.cost);
-  if (!std::isfinite(plan.lower_bound)) plan.lower_bound = 0;
+  if (std::isnan(plan.lower_bound)) plan.lower_bound = -std::numeric_limits<double>::infinity();
   plan.stats = stats;
   schedule::add_waypoints(p, plan, o.loiter);
   res.lower_bound = plan.lower_bound;

@@ -231,15 +231,23 @@ class Engine {
     mission::Point from = from_local < 0 ? start_pos_[v] : objs_[veh_objs_[v][from_local]].exit;
     return m_.travel_time(v, from, t.entry);
   }
-  // A lower bound on the time v needs from its place to the entry of to_obj:
-  // the direct flight, unless some task option is a shortcut (flown faster
-  // than the straight line between its entry and exit), then shortest paths
-  // through task options (or 0 when those tables would be too large).
+  // A lower bound on the time v needs from its place to the entry of to_obj,
+  // through any objectives on the way. The direct flight is one only when
+  // travel obeys the triangle inequality and no task option is a shortcut
+  // (flown faster than the travel between its entry and exit). Otherwise:
+  // shortest paths through task options; where those tables would be too
+  // large, the metric travel (straight or around the zones, which every leg
+  // is at least as long as) unless some option is a shortcut even for it,
+  // else 0 (docs/algorithms.md, "Travel lower bounds").
   double reach(int v, int from_local, int to_obj) const {
-    if (!shortcut_) return travel(v, from_local, to_obj);
-    if (reach_[v].empty()) return 0.0;
-    const std::size_t n = veh_objs_[v].size();
-    return reach_[v][static_cast<std::size_t>(from_local + 1) * n + objs_[to_obj].local];
+    if (!shortcut_ && metric_) return travel(v, from_local, to_obj);
+    if (!reach_[v].empty()) {
+      const std::size_t n = veh_objs_[v].size();
+      return reach_[v][static_cast<std::size_t>(from_local + 1) * n + objs_[to_obj].local];
+    }
+    if (shortcut_) return 0.0;
+    const mission::Point from = from_local < 0 ? start_pos_[v] : objs_[veh_objs_[v][from_local]].exit;
+    return m_.travel_distance(from, objs_[to_obj].entry) / m_.vehicle(v).speed;
   }
   double atom_bound(int a) const {
     double t = release_;
@@ -312,6 +320,9 @@ class Engine {
   std::vector<std::vector<int>> veh_objs_;
   std::vector<std::vector<double>> table_;  // by vehicle: (1 + n_v) x n_v travel times, row 0 from the start
   bool shortcut_ = false;
+  // Whether every leg is the metric travel between its ends (euclid,
+  // visibility): false for Dubins legs, which break the triangle inequality.
+  bool metric_ = true;
   std::vector<std::vector<double>> reach_;  // like table_, shortest paths through task options
   std::vector<mission::Point> start_pos_;
   std::vector<double> start_ready_;
@@ -375,6 +386,9 @@ class Engine {
   std::optional<schedule::TimingStart> timing_start_;  // leaf timing of a search that starts mid-mission
   std::string infeasible_reason();
   double stop_lb_ = kInf;
+  // The least relaxed cost of a leaf whose exact timing hit its budget: its
+  // assignment may be feasible, or cheaper, than the timing said.
+  double trunc_lb_ = kInf;
 };
 
 // ------------------------------------------------------------------ setup
@@ -603,13 +617,18 @@ void Engine::travel_tables() {
 }
 
 void Engine::reach_tables() {
+  // Entries are never departure points, so this is the metric travel even
+  // under the dubins model.
   for (const Obj& ob : objs_)
     if (ob.dur < m_.travel_time(ob.vehicle, ob.entry, ob.exit) * (1 - 1e-12)) shortcut_ = true;
+  // A Dubins leg from a heading to a heading can be longer than flying
+  // through a headingless point on the way (issue 10).
+  metric_ = m_.travel_model() != mission::TravelModel::Dubins;
   reach_.assign(V_, {});
-  if (!shortcut_) return;
+  if (!shortcut_ && metric_) return;
   for (int v = 0; v < V_; ++v) {
     const std::size_t n = veh_objs_[v].size();
-    if (n > 60) continue;  // the bound then assumes no travel at all
+    if (n > 60) continue;  // reach() falls back to the metric travel, or 0
     // Points: 0 the start, 1..n exits, n+1..2n entries; Floyd-Warshall.
     const std::size_t P = 2 * n + 1;
     auto pt = [&](std::size_t i) {
@@ -1229,6 +1248,10 @@ void Engine::leaf() {
     for (int v = 0; v < V_; ++v)
       for (int i = 0; i < seqlen_[v]; ++i) a.sequences[v].push_back({objs_[seq_[v][i]].atom, objs_[seq_[v][i]].option});
     schedule::Timing t = schedule::earliest_timing(p_, a, timing_start_ ? &*timing_start_ : nullptr);
+    if (t.truncated) {
+      ++st_.truncated_leaves;
+      trunc_lb_ = std::min(trunc_lb_, c);
+    }
     if (!t.feasible) {
       ++st_.infeasible_leaves;
       if (dead_end_.empty()) dead_end_ = "no trace of the spec admits a timing; the first one tried: " + t.reason;
@@ -1410,7 +1433,13 @@ bool Engine::search() {
     long long budget = std::max<long long>(64, poll_mask_ + 1);
     for (int d = depth; d >= 0; --d) {
       undo(marks[d]);
-      if (stop_status_ == Status::Error || stop_at_first_) continue;
+      if (stop_status_ == Status::Error) continue;
+      if (stop_at_first_) {
+        // Greedy mode does not bound the open siblings: only the root's
+        // bound covers them (issue 10).
+        stop_lb_ = std::min(stop_lb_, lbs_[0]);
+        continue;
+      }
       const std::size_t left = freed[d] ? kWideLevel + 1 : buf_[d].size() - std::min(buf_[d].size(), next[d]);
       if (left == 0) continue;
       if (static_cast<long long>(left) > budget) {
@@ -1607,6 +1636,10 @@ SearchResult Engine::run() {
   }
 
   greedy_descent();
+  // A dive stopped by the clock or an interrupt leaves the whole tree open:
+  // only the root bound is proven (with an upper bound given, prune_ alone
+  // would claim that nothing below it exists).
+  if (stopped_ && stop_status_ != Status::Feasible) stop_lb_ = std::min(stop_lb_, root_lb);
   if (!stopped_ && !(o_.first_incumbent_only && have_)) {
     bnb_phase_ = true;
     stop_at_first_ = o_.first_incumbent_only;
@@ -1656,10 +1689,19 @@ SearchResult Engine::run() {
   }
   if (stopped_ && stop_status_ != Status::Feasible) {
     res.status = stop_status_;
-    res.lower_bound = std::min({have_ ? best_ : kInf, stop_lb_, prune_});
+    res.lower_bound = std::min({have_ ? best_ : kInf, stop_lb_, prune_, trunc_lb_});
     if (!std::isfinite(res.lower_bound)) res.lower_bound = root_lb;
     res.lower_bound = std::max(res.lower_bound, std::min(root_lb, have_ ? best_ : kInf));
     if (!have_) res.message = "the search stopped before it found a plan";
+    return res;
+  }
+  // (With an upper bound given, "nothing below it" is what Infeasible says.)
+  if (!have_ && std::isfinite(trunc_lb_) && (!std::isfinite(prune_) || trunc_lb_ < prune_ - tol(prune_))) {
+    res.status = Status::Unknown;
+    res.lower_bound = trunc_lb_;
+    res.message = fmt::format("no plan found, but {} leaves were timed only up to the timing's budget, so "
+                              "infeasibility is not proven",
+                              st_.truncated_leaves);
     return res;
   }
   if (o_.first_incumbent_only) {
@@ -1675,6 +1717,14 @@ SearchResult Engine::run() {
   if (!have_) {
     res.status = Status::Infeasible;
     res.message = infeasible_reason();
+    return res;
+  }
+  if (trunc_lb_ < std::min(best_, prune_) - tol(best_)) {
+    // A leaf below the plan found was not timed to the end.
+    res.status = Status::Feasible;
+    res.lower_bound = trunc_lb_;
+    res.message = fmt::format("{} leaves were timed only up to the timing's budget: the optimum is not proven",
+                              st_.truncated_leaves);
     return res;
   }
   if (ub_given && best_ > *o_.upper_bound + tol(*o_.upper_bound)) {

@@ -143,7 +143,7 @@ SolveResult EnumeratePlanner::solve(const Problem& p, const SolveOptions& o, con
   Assignment best_a;
   Timing best_t;
   std::string first_reason;
-  long long evaluated = 0, infeasible = 0;
+  long long evaluated = 0, infeasible = 0, truncated = 0;
   bool stopped = false;
 
   for (const auto& r : resolutions(p, p.term)) {
@@ -167,6 +167,7 @@ SolveResult EnumeratePlanner::solve(const Problem& p, const SolveOptions& o, con
           for (int atom : perm[v]) a.sequences[v].push_back({atom, option_of[atom]});
         Timing t = earliest_timing(p, a);
         ++evaluated;
+        if (t.truncated) ++truncated;
         if (!t.feasible) {
           ++infeasible;
           if (first_reason.empty()) first_reason = t.reason;
@@ -200,21 +201,35 @@ SolveResult EnumeratePlanner::solve(const Problem& p, const SolveOptions& o, con
     if (stopped) break;
   }
 
+  // A candidate whose timing hit its budget may have a (better) timing:
+  // then nothing is proven, neither the optimum nor infeasibility.
+  const std::string budget_note =
+      truncated > 0 ? fmt::format("{} candidates were timed only up to the timing's budget, so no optimum or "
+                                  "infeasibility is proven",
+                                  truncated)
+                    : std::string();
   if (std::isinf(best)) {
-    res.status = stopped ? stop.reason() : Status::Infeasible;
-    res.message = stopped ? "enumerate: stopped before any feasible schedule was found"
-                          : (evaluated == 1 ? first_reason
-                                            : fmt::format("no selection and order admits a timing ({} candidates); "
-                                                          "the first: {}",
-                                                          evaluated, first_reason));
+    res.status = stopped ? stop.reason() : truncated > 0 ? Status::Unknown : Status::Infeasible;
+    res.message = stopped          ? "enumerate: stopped before any feasible schedule was found"
+                  : truncated > 0 ? "enumerate: no schedule found; " + budget_note
+                  : (evaluated == 1 ? first_reason
+                                    : fmt::format("no selection and order admits a timing ({} candidates); "
+                                                  "the first: {}",
+                                                  evaluated, first_reason));
     return res;
   }
+  const bool proven = !stopped && truncated == 0;
   Plan plan = make_plan(p, best_a, best_t);
   plan.method = name();
-  plan.status = stopped ? stop.reason() : Status::Optimal;
-  plan.optimal = !stopped;
-  plan.lower_bound = stopped ? 0.0 : plan.cost;
+  plan.status = stopped ? stop.reason() : proven ? Status::Optimal : Status::Feasible;
+  plan.optimal = proven;
+  // A stopped enumeration proves no bound.
+  plan.lower_bound = proven ? plan.cost : -std::numeric_limits<double>::infinity();
   plan.stats = {{"candidates", evaluated}, {"infeasible_candidates", infeasible}, {"seconds", stop.elapsed()}};
+  if (truncated > 0) {
+    plan.stats["truncated_timings"] = truncated;
+    res.message = budget_note;
+  }
   add_waypoints(p, plan, o.loiter);
   res.status = plan.status;
   res.lower_bound = plan.lower_bound;

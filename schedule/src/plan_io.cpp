@@ -7,13 +7,13 @@
 // (`plans/p.json: vehicles[0]...`, `plans/p.json:3:7: invalid JSON: ...`).
 //
 // Optional members and their defaults: dot ("completion"), method (""),
-// lower_bound (0), optimal (status == "optimal"), status ("optimal" when
+// lower_bound (0; null: none proven, read as -infinity), optimal (status == "optimal"), status ("optimal" when
 // optimal is true, else "feasible"), stats ({}), and per schedule item atom
 // (-1, not given; omitted on output when -1), option (0), arrive (start),
 // loiter (start - arrive); waypoints ([]). A schedule item may repeat its
 // vehicle's id as "vehicle"; ScheduledObjective::vehicle always comes from
 // the enclosing vehicle. cost and lower_bound are written as null when not
-// finite and null reads back as +infinity (no solution / no bound).
+// finite; a null cost reads back as +infinity (no solution).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -39,7 +39,8 @@ using ji::element;
 using ji::fail;
 using ji::member;
 
-const ji::Keys kStatusNames = {"optimal", "feasible", "infeasible", "time_limit", "node_limit", "interrupted", "memory_limit", "error"};
+const ji::Keys kStatusNames = {"optimal",     "feasible",     "infeasible", "time_limit", "node_limit",
+                               "interrupted", "memory_limit", "error",      "unknown"};
 const ji::Keys kPlanKeys = {"scenario", "spec",    "objective", "dot",      "method", "cost",
                             "lower_bound", "optimal", "status",    "vehicles", "stats"};
 const ji::Keys kVehicleKeys = {"id", "completion", "schedule", "waypoints"};
@@ -140,7 +141,10 @@ Plan from_json(const json& j) {
   });
   if_present(j, "", "method", [&](const json& x, const std::string& q) { p.method = ji::get_string(x, q); });
   p.cost = bound(ji::require(j, "", "cost"), "cost");
-  if_present(j, "", "lower_bound", [&](const json& x, const std::string& q) { p.lower_bound = bound(x, q); });
+  // A null lower bound is "none proven".
+  if_present(j, "", "lower_bound", [&](const json& x, const std::string& q) {
+    p.lower_bound = x.is_null() ? -std::numeric_limits<double>::infinity() : bound(x, q);
+  });
   const json* optimal = ji::find(j, "optimal");
   const json* status = ji::find(j, "status");
   if (optimal != nullptr) p.optimal = ji::get_bool(*optimal, "optimal");

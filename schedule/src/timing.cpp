@@ -85,6 +85,7 @@ struct Fixpoint {
   std::vector<double> dist;
   std::vector<int> pred;  // edge index
   int trigger = -1;       // infeasible: a node on the offending cycle
+  bool exhausted = false;  // the pass budget ran out: nothing was proven
 };
 
 // Least solution of x_to >= x_from + w (max nodes) and x_to >= min over
@@ -151,9 +152,13 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
       f.feasible = true;
       return f;
     }
-    if (any_min && f.dist[changed] > horizon) break;
+    if (any_min && f.dist[changed] > horizon) {
+      f.trigger = changed;
+      return f;
+    }
   }
   f.trigger = changed;
+  f.exhausted = any_min;
   return f;
 }
 
@@ -472,11 +477,12 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   rebuild_min_in(edges);
   // A budget against hostile specs (many relative deadlines, each with many
   // candidates): past it the best timing found so far stands.
-  constexpr long long kMaxBranches = 20000;
+  const long long kMaxBranches = std::max<long long>(1, p.timing_branch_budget);
   long long branches = 0;
   std::function<void()> branch = [&]() {
     if (++branches > kMaxBranches) return;
     Fixpoint f = fixpoint(g, edges, min_in);
+    if (f.exhausted) out.truncated = true;
     if (!f.feasible) {
       if (first_reason.empty()) first_reason = explain(edges, f);
       return;
@@ -505,6 +511,8 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
     best_dist = std::move(f.dist);
   };
   branch();
+  // Past the budget a timing may exist (or be earlier): nothing is proven.
+  if (branches > kMaxBranches) out.truncated = true;
 
   if (best_dist.empty()) {
     out.feasible = false;

@@ -44,3 +44,18 @@ spaplan_cli_test(verify_bad_plan_assignment EXIT 0 ARGS verify ${SC}/paper/examp
 # (A regex, not ERR: the message holds semicolons, which CMake would split.)
 spaplan_cli_test(solve_infeasible EXIT 3 ARGS solve ${PROJECT_SOURCE_DIR}/tests/data/infeasible-sync.json --method enumerate
                  ERR_REGEX "^infeasible: no selection and order admits a timing \\(2 candidates\\). the first: no timing exists: B@v1 \\(atom 1\\) and C@v1 \\(atom 2\\) must start at the same instant but are both flown by v1. cyclic constraints: v1 flies B@v1 \\(atom 1\\) before C@v1 \\(atom 2\\)")
+# Issue 10: exit 3 only for a proven infeasibility. alg1's later segment
+# fails after its myopic first segment on a feasible mission: exit 5, and
+# the record it writes is no plan to `verify`.
+set(DATA ${PROJECT_SOURCE_DIR}/tests/data)
+spaplan_cli_test(solve_no_plan_alg1 EXIT 5 ARGS solve ${DATA}/alg1-myopic.json --method alg1 -o alg1-none.json
+                 ERR_REGEX "^no plan found \\(status unknown\\): alg1: segment 2 of 2")
+spaplan_cli_test(verify_no_plan_record EXIT 1 ARGS verify ${DATA}/alg1-myopic.json alg1-none.json
+                 OUT_REGEX "no plan: the file records a solve by alg1 that found none \\(status unknown\\)")
+set_tests_properties(cli.verify_no_plan_record PROPERTIES DEPENDS cli.solve_no_plan_alg1)
+spaplan_cli_test(solve_alg1_myopic_exact EXIT 0 ARGS solve ${DATA}/alg1-myopic.json --method bnb OUT_REGEX "status optimal")
+# The Dubins bound that assumed the triangle inequality proved 124.0.
+spaplan_cli_test(solve_dubins_through_point EXIT 0 ARGS solve ${DATA}/ef-dubins.json --method exact
+                 OUT_REGEX "status optimal\ncost 105\\.3  lower bound 105\\.3")
+spaplan_cli_test(solve_dubins_greedy_bound EXIT 0 ARGS solve ${DATA}/ef-dubins.json --method greedy
+                 OUT_REGEX "lower bound (10[0-5]\\.[0-9]|[0-9]?[0-9]\\.[0-9]) ")

@@ -266,7 +266,7 @@ TEST_CASE("plan: errors name the JSON path", "[plan][errors]") {
   j["status"] = "done";
   CHECK(read_error(j) ==
         "status: expected one of \"optimal\", \"feasible\", \"infeasible\", \"time_limit\", \"node_limit\", "
-        "\"interrupted\", \"memory_limit\", \"error\", got \"done\"");
+        "\"interrupted\", \"memory_limit\", \"error\", \"unknown\", got \"done\"");
   j = base;
   j["optimal"] = "yes";
   CHECK(read_error(j) == "optimal: expected true or false, got \"yes\"");
@@ -325,7 +325,7 @@ TEST_CASE("plan: write and read back", "[plan][roundtrip]") {
 
   Plan none = sample();
   none.cost = std::numeric_limits<double>::infinity();
-  none.lower_bound = std::numeric_limits<double>::infinity();
+  none.lower_bound = -std::numeric_limits<double>::infinity();  // none proven: null, read back as -inf
   none.status = Status::Infeasible;
   none.vehicles.clear();
   const std::string t2 = write_plan_json(none);

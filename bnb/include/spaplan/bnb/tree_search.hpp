@@ -56,6 +56,7 @@ struct SearchStats {
   int max_depth = 0;
   long long dominated = 0;    // of `pruned`, the cuts by dominance
   long long infeasible_leaves = 0;  // complete traces whose exact timing (windows, `~`) failed
+  long long truncated_leaves = 0;   // of those timed exactly, the ones whose timing hit its budget
   double root_bound = 0;
 };
 

@@ -37,7 +37,10 @@ struct VehiclePlan {
 };
 
 // Model status of a solve, kept apart from whether the call failed (HiGHS).
-enum class Status { Optimal, Feasible, Infeasible, TimeLimit, NodeLimit, Interrupted, MemoryLimit, Error };
+// Which statuses carry a plan and what each certifies: docs/formats.md,
+// "Certificates". Unknown: no plan was found and none was proven impossible
+// (a budget inside the method ran out). Error: the call itself failed.
+enum class Status { Optimal, Feasible, Infeasible, TimeLimit, NodeLimit, Interrupted, MemoryLimit, Error, Unknown };
 const char* to_string(Status);
 std::optional<Status> status_from_string(const std::string&);
 
@@ -48,7 +51,7 @@ struct Plan {
   mission::DotSemantics dot = mission::DotSemantics::Completion;
   std::string method;
   double cost = 0;
-  double lower_bound = 0;
+  double lower_bound = 0;  // -infinity: no bound proven (written as null)
   bool optimal = false;
   Status status = Status::Feasible;
   std::vector<VehiclePlan> vehicles;  // one per scenario vehicle, in scenario order

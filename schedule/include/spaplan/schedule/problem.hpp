@@ -39,6 +39,10 @@ struct Problem {
   // The term has windows or `~` (set by bind): timing then needs more than
   // difference constraints, and searches re-time their leaves exactly.
   bool timed = false;
+  // How many branches the timing may try over which objective a relative
+  // deadline after `.` is measured from (a guard against hostile specs);
+  // past it the timing says so (Timing::truncated) and proves nothing.
+  long long timing_branch_budget = 20000;
 
   const mission::Mission& m() const { return *mission; }
   int atom_count() const { return static_cast<int>(atoms.size()); }

@@ -30,6 +30,11 @@ struct Assignment {
 
 struct Timing {
   bool feasible = false;
+  // The search for the least timing hit one of its budgets (branches over
+  // relative deadlines, fixpoint passes): when infeasible a timing may still
+  // exist, when feasible an earlier one may. Such a timing never supports
+  // `optimal` or `infeasible`.
+  bool truncated = false;
   std::string reason;          // when infeasible: the cycle in words
   std::vector<double> start;   // by atom index; NaN for unselected atoms
   std::vector<double> arrive;  // by atom index (nominal-speed travel)
