@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "spaplan/schedule/timing.hpp"
@@ -103,7 +104,10 @@ Plan merge(const schedule::Problem& original, const Plan& old, const Residual& r
   }
   out.cost = schedule::cost_of(out.objective, completion);
   const double gap = residual_plan.cost - residual_plan.lower_bound;
-  out.lower_bound = std::isfinite(gap) ? std::clamp(out.cost - std::max(0.0, gap), 0.0, out.cost) : 0.0;
+  // The residual's proven gap carries over (the past is fixed); no bound
+  // on the residual, none on the whole.
+  out.lower_bound = std::isfinite(gap) ? std::clamp(out.cost - std::max(0.0, gap), 0.0, out.cost)
+                                       : -std::numeric_limits<double>::infinity();
 
   nlohmann::json info = nlohmann::json::object();
   info["at"] = r.at;
