@@ -4,6 +4,7 @@
 add_library(spaplan_schedule
   src/problem.cpp
   src/structure.cpp
+  src/assignment_order.cpp
   src/plan_io.cpp
   src/timing.cpp
   src/waypoints.cpp

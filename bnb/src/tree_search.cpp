@@ -49,9 +49,13 @@ struct Node {
   std::vector<double> delays;  // Sync: delays[i] between kids[i] and kids[i+1]
   int atom = -1;
   int lo = 0, hi = 0;  // the subtree's atoms: term_atoms_[lo, hi)
-  // Kids run one after another: Sync always, Seq under completion semantics
-  // (under assignment semantics a Seq only orders each vehicle's own flights).
+  // Kids are played one after another (Seq and Sync): a later kid is enabled
+  // once the earlier ones are complete.
   bool serial = false;
+  // Later kids also start after the earlier ones end (Sync always, Seq under
+  // completion semantics; under assignment semantics `.` orders the
+  // assignments, not the times).
+  bool waits = false;
   bool atom_alt = false;  // an Alt whose kids are all atoms (one MST unit)
   // Compiled from `~` (op Par): the search relaxes its order, but its
   // initial objectives are those of its first kid only (for an `S`'s joint
@@ -258,11 +262,6 @@ class Engine {
     const Obj& ob = objs_[j];
     return std::max(vready_[ob.vehicle] + travel(ob.vehicle, vloc_[ob.vehicle], j), atom_bound(ob.atom));
   }
-  bool gaps_ok(int a, int v) const {
-    for (int g : left_gaps_[a])
-      if (gapcnt_[static_cast<std::size_t>(g) * V_ + v] > 0) return false;
-    return true;
-  }
   bool pending_init(int a) const {
     int s = init_sync_[a];
     return s >= 0 && active_[s] == init_kid_[a] && !jdone_[s];
@@ -306,14 +305,12 @@ class Engine {
   std::vector<int> term_atoms_;  // atoms of the term in written order
   std::vector<int> atom_node_;   // by atom: its node, -1 if not in the term
   std::vector<int> atom_pos_;    // by atom: index in term_atoms_
-  std::vector<std::vector<std::pair<int, double>>> bound_anc_;  // (serial node, delay) gaps before the atom
-  std::vector<std::vector<int>> serial_anc_;                    // serial ancestors
+  std::vector<std::vector<std::pair<int, double>>> bound_anc_;  // (waiting node, delay) gaps before the atom
+  std::vector<std::vector<int>> serial_anc_;                    // waiting (timing-serial) ancestors
   std::vector<std::vector<std::pair<int, int>>> alt_anc_;       // (Alt node, kid index)
   std::vector<std::vector<std::pair<int, int>>> path_;          // (node, kid index) from the root down
   std::vector<int> init_sync_, init_kid_;
-  std::vector<std::vector<int>> left_gaps_, right_gaps_;  // assignment semantics: `.` gaps
-  int gap_count_ = 0;
-  std::vector<int> serial_nodes_;
+  std::vector<int> serial_nodes_;  // the waiting nodes (their ends are in the dominance frontier)
 
   std::vector<Obj> objs_;
   std::vector<std::vector<int>> atom_objs_;
@@ -342,10 +339,11 @@ class Engine {
   bool mst_ok_ = false;
 
   // Search state (all changed through set_i / set_d).
-  std::vector<int> placed_, dead_, aobj_, done_, donecnt_, active_, chosen_, jdone_, vloc_, vcount_, seqlen_, gapcnt_;
+  std::vector<int> placed_, dead_, aobj_, done_, donecnt_, active_, chosen_, jdone_, vloc_, vcount_, seqlen_;
   std::vector<double> astart_, prev_end_, cur_end_, vready_;
   std::vector<std::vector<int>> seq_;
   double last_start_ = -kInf;
+  bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`
   double prefix_sum_ = 0;
   std::vector<std::pair<int*, int>> itrail_;
   std::vector<std::pair<double*, double>> dtrail_;
@@ -354,6 +352,8 @@ class Engine {
   std::vector<int> enabled_, pending_;
   std::vector<int> units_;
   bool composite_alt_ = false;
+  std::uint64_t live_mask_ = 0;       // bound(): vehicles allowed on a remaining objective (V <= 64)
+  std::vector<std::uint64_t> vmask_;  // by atom: its allowed vehicles (V <= 64)
   std::vector<std::vector<Child>> buf_;
   std::vector<std::vector<int>> pool_;
   std::vector<double> lbs_;
@@ -432,7 +432,8 @@ int Engine::build(const Term& t, int parent, int index, std::string& err) {
     for (const Term& k : t.kids) all_atoms = all_atoms && k.op == Op::Atom;
     nodes_[id].atom_alt = all_atoms;
   }
-  nodes_[id].serial = t.op == Op::Sync || (t.op == Op::Seq && !assignment_);
+  nodes_[id].serial = t.op == Op::Sync || t.op == Op::Seq;
+  nodes_[id].waits = t.op == Op::Sync || (t.op == Op::Seq && !assignment_);
   nodes_[id].hi = static_cast<int>(term_atoms_.size());
   return id;
 }
@@ -453,6 +454,7 @@ bool Engine::compile(std::string& err) {
     nodes_.emplace_back();
     nodes_[0].op = Op::Sync;
     nodes_[0].serial = true;
+    nodes_[0].waits = true;
     nodes_[0].delays = {0.0};
     nodes_.emplace_back();
     nodes_[1].op = Op::Par;
@@ -492,8 +494,6 @@ void Engine::atom_tables() {
   path_.assign(A_, {});
   init_sync_.assign(A_, -1);
   init_kid_.assign(A_, -1);
-  left_gaps_.assign(A_, {});
-  right_gaps_.assign(A_, {});
   atom_pos_.assign(A_, -1);
   for (std::size_t i = 0; i < term_atoms_.size(); ++i) atom_pos_[term_atoms_[i]] = static_cast<int>(i);
   for (int a : term_atoms_) {
@@ -503,7 +503,7 @@ void Engine::atom_tables() {
       const Node& P = nodes_[pn];
       const int k = nodes_[x].index;
       path_[a].push_back({pn, k});
-      if (P.serial) {
+      if (P.waits) {
         serial_anc_[a].push_back(pn);
         if (k >= 1) bound_anc_[a].push_back({pn, P.op == Op::Sync ? P.delays[k - 1] : 0.0});
       }
@@ -518,21 +518,8 @@ void Engine::atom_tables() {
     }
     std::reverse(path_[a].begin(), path_[a].end());
   }
-  // Assignment semantics: each `.` gap orders each vehicle's own flights.
-  if (assignment_) {
-    for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) {
-      if (nodes_[n].op != Op::Seq) continue;
-      for (std::size_t i = 0; i + 1 < nodes_[n].kids.size(); ++i) {
-        const Node& L = nodes_[nodes_[n].kids[i]];
-        const Node& R = nodes_[nodes_[n].kids[i + 1]];
-        for (int q = L.lo; q < L.hi; ++q) left_gaps_[term_atoms_[q]].push_back(gap_count_);
-        for (int q = R.lo; q < R.hi; ++q) right_gaps_[term_atoms_[q]].push_back(gap_count_);
-        ++gap_count_;
-      }
-    }
-  }
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
-    if (nodes_[n].serial) serial_nodes_.push_back(n);
+    if (nodes_[n].waits) serial_nodes_.push_back(n);
 }
 
 bool Engine::objectives(std::string& err) {
@@ -562,6 +549,7 @@ bool Engine::objectives(std::string& err) {
   for (int v = 0; v < V_; ++v)
     if (!has_flown_[v]) neg_ready_ += std::min(0.0, start_ready_[v]);
   min_dur_.assign(A_, kInf);
+  vmask_.assign(A_, 0);
   for (int a : term_atoms_) {
     const auto& info = p_.atoms[a];
     if (info.task < 0 || info.task >= m_.task_count()) {
@@ -595,6 +583,8 @@ bool Engine::objectives(std::string& err) {
       err = fmt::format("no vehicle can fly objective {} (atom {})", info.text, a);
       return false;
     }
+    for (int j : atom_objs_[a])
+      if (V_ <= 64) vmask_[a] |= std::uint64_t{1} << objs_[j].vehicle;
   }
   for (int v = 0; v < V_; ++v)
     if (veh_objs_[v].size() >= 65535) err = "too many objectives for one vehicle";
@@ -651,9 +641,9 @@ void Engine::reach_tables() {
 }
 
 // Whether b may be flown right before a by one vehicle in some plan: not when
-// they sit in different branches of one `+`, nor when b must start after a
-// ends (a later block of a serial node; under assignment semantics the next
-// kid of a `.`, on the same vehicle).
+// they sit in different branches of one `+`, nor when b comes after a in the
+// term's order (a later kid of a `.` or `S`: under either meaning of `.` a
+// vehicle flies them in that order).
 bool Engine::can_precede(int b, int a) const {
   if (a == b) return false;
   const auto& pa = path_[a];
@@ -666,7 +656,6 @@ bool Engine::can_precede(int b, int a) const {
   const int ka = pa[i].second, kb = pb[i].second;
   if (c.op == Op::Alt) return false;
   if (c.serial && kb > ka) return false;
-  if (c.op == Op::Seq && assignment_ && kb == ka + 1) return false;
   return true;
 }
 
@@ -767,10 +756,6 @@ void Engine::place(int j, double t) {
   set_d(vready_[v], e);
   set_i(vcount_[v], vcount_[v] + 1);
   set_d(prefix_sum_, prefix_sum_ + t);
-  for (int g : right_gaps_[a]) {
-    int& c = gapcnt_[static_cast<std::size_t>(g) * V_ + v];
-    set_i(c, c + 1);
-  }
   for (const auto& [n, k] : alt_anc_[a]) {
     if (chosen_[n] >= 0) continue;
     set_i(chosen_[n], k);
@@ -784,7 +769,9 @@ void Engine::place(int j, double t) {
   for (int n : serial_anc_[a])
     if (e > cur_end_[n]) set_d(cur_end_[n], e);
   // Completion propagates up: a serial node moves to its next kid (whose
-  // start waits for the end of this one), others count finished kids.
+  // start waits for the end of this one when the node waits), others count
+  // finished kids. A `.` under assignment semantics that moves on lifts the
+  // canonical floor (docs/algorithms.md).
   int x = atom_node_[a];
   set_i(done_[x], 1);
   while (nodes_[x].parent >= 0) {
@@ -793,8 +780,12 @@ void Engine::place(int j, double t) {
     if (P.serial) {
       const int k = active_[pn] + 1;
       set_i(active_[pn], k);
-      set_d(prev_end_[pn], cur_end_[pn]);
-      set_d(cur_end_[pn], -kInf);
+      if (P.waits) {
+        set_d(prev_end_[pn], cur_end_[pn]);
+        set_d(cur_end_[pn], -kInf);
+      } else {
+        floor_reset_ = true;
+      }
       if (P.op == Op::Sync) set_i(jdone_[pn], 0);
       if (k < static_cast<int>(P.kids.size())) break;
     } else if (P.op != Op::Alt) {
@@ -898,7 +889,6 @@ bool Engine::generate(int depth, bool canonical) {
     for (int j : atom_objs_[a]) {
       const Obj& ob = objs_[j];
       const int v = ob.vehicle;
-      if (assignment_ && !gaps_ok(a, v)) continue;
       const double t = std::max(vready_[v] + travel(v, vloc_[v], j), ab);
       if (t < floor) continue;
       const double e = t + ob.dur;
@@ -983,19 +973,6 @@ void Engine::gen_joint(int s, int depth, bool canonical, double sumc, double max
                 objs_[combo[gb + 1]].atom, nodes_[s].term ? nodes_[s].term->loc.line : 1,
                 nodes_[s].term ? nodes_[s].term->loc.column : 1, m_.vehicle(v).id);
           }
-          // Assignment semantics: the `.` order of each vehicle's flights.
-          if (ok && assignment_) {
-            for (std::size_t i = gb; i < ge && ok; ++i) {
-              const int a = objs_[combo[i]].atom;
-              for (int g : left_gaps_[a]) {
-                if (gapcnt_[static_cast<std::size_t>(g) * V_ + v] > 0) ok = false;
-                for (std::size_t q = gb; q < i; ++q) {
-                  const auto& rg = right_gaps_[objs_[combo[q]].atom];
-                  if (std::find(rg.begin(), rg.end(), g) != rg.end()) ok = false;
-                }
-              }
-            }
-          }
           if (!ok) break;
         }
         if (ok) {
@@ -1047,13 +1024,16 @@ void Engine::gen_joint(int s, int depth, bool canonical, double sumc, double max
 void Engine::apply(const Child& c, int depth) { apply_move(c, pool_[depth].data() + c.first); }
 
 void Engine::apply_move(const Child& c, const int* joint) {
+  floor_reset_ = false;
   if (c.obj >= 0) {
     place(c.obj, c.start);
   } else {
     set_i(jdone_[c.sync], 1);
     for (int i = 0; i < c.count; ++i) place(joint[i], c.start);
   }
-  set_d(last_start_, c.start);
+  // After a move that completes a part of a `.` (assignment semantics) the
+  // next move may start earlier (docs/algorithms.md, "Canonical traces").
+  set_d(last_start_, floor_reset_ ? -kInf : c.start);
 }
 
 // ---------------------------------------------------------------- bounds
@@ -1096,13 +1076,17 @@ double Engine::work(int n) {
     case Op::Atom:
       if (placed_[N.atom]) return 0.0;
       units_.push_back(unit_of_atom_[N.atom]);
+      live_mask_ |= vmask_[N.atom];
       return w_atom(N.atom);
     case Op::Alt: {
       if (chosen_[n] >= 0) return work(N.kids[chosen_[n]]);
       if (N.atom_alt) {
         if (unit_of_node_[n] >= 0) units_.push_back(unit_of_node_[n]);
         double b = kInf;
-        for (int k : N.kids) b = std::min(b, w_atom(nodes_[k].atom));
+        for (int k : N.kids) {
+          b = std::min(b, w_atom(nodes_[k].atom));
+          live_mask_ |= vmask_[nodes_[k].atom];
+        }
         return b;
       }
       composite_alt_ = true;
@@ -1175,7 +1159,7 @@ double Engine::ef(int n, double tin) const {
       return b;
     }
     default: {
-      if (!N.serial) {
+      if (!N.waits) {
         double e = -kInf;
         for (int k : N.kids) e = std::max(e, ef(k, tin));
         return e;
@@ -1196,6 +1180,7 @@ double Engine::ef(int n, double tin) const {
 double Engine::bound() {
   units_.clear();
   composite_alt_ = false;
+  live_mask_ = 0;
   double W = work(root_);
   if (mst_ok_ && !composite_alt_) W = std::max(W, mst());
   double sumc = 0, maxc = 0;
@@ -1214,13 +1199,16 @@ double Engine::bound() {
     rv.resize(V_);
     rr = rv.data();
   }
-  for (int v = 0; v < V_; ++v) rr[v] = vready_[v];
-  std::sort(rr, rr + V_);
+  // Only the vehicles allowed on some remaining objective absorb work.
+  int n = 0;
+  for (int v = 0; v < V_; ++v)
+    if (V_ > 64 || ((live_mask_ >> v) & 1U)) rr[n++] = vready_[v];
+  std::sort(rr, rr + n);
   double level = -kInf, acc = 0;
-  for (int i = 0; i < V_; ++i) {
+  for (int i = 0; i < n; ++i) {
     acc += rr[i];
     const double T = (W + acc) / (i + 1);
-    if (i + 1 == V_ || T <= rr[i + 1]) {
+    if (i + 1 == n || T <= rr[i + 1]) {
       level = T;
       break;
     }
@@ -1311,12 +1299,6 @@ bool Engine::dominated() {
   for (int v = 0; v < V_; ++v) {
     const std::uint64_t last = vcount_[v] > 0 ? static_cast<std::uint64_t>(vloc_[v] + 1) : 0;
     key_[1 + v / 4] |= last << (16 * (v % 4));
-  }
-  if (assignment_) {
-    std::uint64_t flags = 0;
-    for (std::size_t i = 0; i < gapcnt_.size(); ++i)
-      if (gapcnt_[i] > 0) flags |= std::uint64_t{1} << i;
-    key_[key_words_ - 1] = flags;
   }
   std::size_t f = 0;
   for (int v = 0; v < V_; ++v) frontier_[f++] = vready_[v];
@@ -1516,7 +1498,6 @@ bool Engine::setup(std::string& err) {
   vcount_.assign(V_, 0);
   seqlen_.assign(V_, 0);
   vready_ = start_ready_;
-  gapcnt_.assign(static_cast<std::size_t>(gap_count_) * V_, 0);
   seq_.assign(V_, std::vector<int>(term_atoms_.size() + 1, -1));
   best_seq_.assign(V_, {});
   best_start_.assign(A_, kNaN);
@@ -1627,9 +1608,8 @@ SearchResult Engine::run() {
   // Dominance pays off (and keys stay exact) on small instances only.
   // Not with windows or `~`: exact leaf timing can move earlier objectives
   // (deadlines pull them), so partial schedules no longer compare.
-  if (o_.dominance && !p_.timed && !o_.first_incumbent_only && term_atoms_.size() <= 64 && V_ <= 64 &&
-      (!assignment_ || static_cast<std::size_t>(gap_count_) * V_ <= 64)) {
-    key_words_ = 1 + (V_ + 3) / 4 + (assignment_ ? 1 : 0);
+  if (o_.dominance && !p_.timed && !o_.first_incumbent_only && term_atoms_.size() <= 64 && V_ <= 64) {
+    key_words_ = 1 + (V_ + 3) / 4;
     key_.assign(key_words_, 0);
     frontier_.assign(V_ + 2 * serial_nodes_.size() + 2, 0.0);
     memo_.emplace(key_words_, static_cast<int>(frontier_.size()), o_.dominance_bytes);

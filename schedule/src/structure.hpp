@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "spaplan/schedule/problem.hpp"
 #include "spaplan/spec/ast.hpp"
 
 namespace spaplan::schedule::detail {
@@ -61,5 +62,11 @@ std::vector<WindowUse> windows(const spec::Term& t, const std::vector<bool>& sel
 
 // "window _[0,300] on `A@v1 . B@v2` at 1:5" (the term shortened when long).
 std::string describe(const WindowUse& w);
+
+// `.` as assignment order (docs/semantics.md): whether the vehicles' flight
+// orders (by_vehicle[v]: the atoms v flies, in order; together a selection)
+// admit one global sequence of assignments that is a trace of the term's
+// order. Empty when they do; otherwise the reason, naming a cycle.
+std::string assignment_order_conflict(const Problem& p, const std::vector<std::vector<int>>& by_vehicle);
 
 }  // namespace spaplan::schedule::detail

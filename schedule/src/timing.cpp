@@ -40,7 +40,6 @@ enum class EdgeKind {
   Delay,
   SyncStart,
   SyncEqual,
-  AssignOrder,
   WindowLo,     // 0 -> k: k starts at or after the window's opening
   WindowHi,     // k -> 0: k ends by the window's closing
   RefEnd,       // j -> R: the reference point is the latest end of the preceding term
@@ -236,16 +235,19 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
     }
   }
 
+  if (p.dot == mission::DotSemantics::Assignment) {
+    // UxAS's `.` orders assignments, not times: the flight orders must fit
+    // one global sequence of assignments (docs/semantics.md); then `.` adds
+    // no timing constraint (each vehicle's own order is its travel edges).
+    std::vector<std::vector<int>> by_vehicle(a.sequences.size());
+    for (std::size_t v = 0; v < a.sequences.size(); ++v)
+      for (const Step& s : a.sequences[v]) by_vehicle[v].push_back(s.atom);
+    out.reason = detail::assignment_order_conflict(p, by_vehicle);
+    if (!out.reason.empty()) return out;
+  }
   const std::vector<detail::Gap> all_gaps = detail::gaps(p.term, selected);
   for (const auto& gap : all_gaps) {
-    if (!gap.sync && p.dot == mission::DotSemantics::Assignment) {
-      // UxAS's `.`: only each vehicle's own order.
-      for (int b : gap.before)
-        for (int c : gap.after)
-          if (vehicle_of[b] == vehicle_of[c])
-            g.edges.push_back({atom_node(b), atom_node(c), dur[b], EdgeKind::AssignOrder, vehicle_of[b], &gap});
-      continue;
-    }
+    if (!gap.sync && p.dot == mission::DotSemantics::Assignment) continue;
     int end_node = add_aux(fmt::format("the end of the block before {}", where(gap)));
     for (int b : gap.before) g.edges.push_back({atom_node(b), end_node, dur[b], EdgeKind::BeforeEnd, -1, &gap});
     if (!gap.sync) {
@@ -364,10 +366,6 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
             parts.push_back(fmt::format("{} flies {} before {}", m.vehicle(ed.vehicle).id, node_name(ed.from),
                                         node_name(ed.to)));
           travel_vehicles.push_back(ed.vehicle);
-          break;
-        case EdgeKind::AssignOrder:
-          parts.push_back(fmt::format("{} must fly {} before {} ({})", m.vehicle(ed.vehicle).id, node_name(ed.from),
-                                      node_name(ed.to), where(*ed.gap)));
           break;
         case EdgeKind::BeforeEnd:
           parts.push_back(fmt::format("{} must end before {} is reached", node_name(ed.from), node_name(ed.to)));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/spec/semantics.hpp"
@@ -120,6 +121,125 @@ std::string op_where(const detail::Gap& g) {
   return fmt::format("`{}` at {}:{}", g.sync ? "S" : ".", g.loc.line, g.loc.column);
 }
 
+// `.` as assignment order, read directly off its definition
+// (docs/semantics.md): the precedence graph of the term's order (every
+// objective of an earlier operand of a `.` or `S` before every one of a later
+// operand; one node per gap keeps it linear), each vehicle's flight order,
+// and each `S`'s joint step as one node, has no cycle.
+void check_assignment_order(const Problem& p, const Mapping& mp, const std::vector<bool>& selected,
+                            std::vector<std::string>& errs) {
+  const int A = p.atom_count();
+  const auto all_gaps = detail::gaps(p.term, selected);
+  // Union-find over atoms: the initial objectives after an `S` are one step.
+  std::vector<int> parent(A);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<const detail::Gap*> joint_of(A, nullptr);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& g : all_gaps)
+    if (g.sync)
+      for (int c : g.after_init) {
+        joint_of[c] = &g;
+        parent[find(c)] = find(g.after_init.front());
+      }
+  enum class Why { Gap, Vehicle };
+  struct Arc {
+    int from, to;  // graph nodes: atoms 0..A-1 (their representative), gaps A..
+    int atom_from, atom_to;  // the atoms it joins (-1 at a gap node)
+    Why why;
+    int who;  // the gap index or the vehicle
+  };
+  const int N = A + static_cast<int>(all_gaps.size());
+  std::vector<Arc> arcs;
+  for (std::size_t i = 0; i < all_gaps.size(); ++i) {
+    const int gn = A + static_cast<int>(i);
+    for (int b : all_gaps[i].before) arcs.push_back({find(b), gn, b, -1, Why::Gap, static_cast<int>(i)});
+    for (int c : all_gaps[i].after) arcs.push_back({gn, find(c), -1, c, Why::Gap, static_cast<int>(i)});
+  }
+  for (int v = 0; v < static_cast<int>(mp.by_vehicle.size()); ++v) {
+    auto atoms = mp.by_vehicle[v];
+    std::stable_sort(atoms.begin(), atoms.end(),
+                     [&](int x, int y) { return mp.by_atom[x].so->start < mp.by_atom[y].so->start; });
+    for (std::size_t i = 0; i + 1 < atoms.size(); ++i)
+      if (find(atoms[i]) != find(atoms[i + 1]))
+        arcs.push_back({find(atoms[i]), find(atoms[i + 1]), atoms[i], atoms[i + 1], Why::Vehicle, v});
+  }
+  // Kahn: whatever is left afterwards lies on or behind a cycle.
+  std::vector<std::vector<int>> out(N), in(N);
+  std::vector<int> indeg(N, 0);
+  for (int e = 0; e < static_cast<int>(arcs.size()); ++e) {
+    out[arcs[e].from].push_back(e);
+    in[arcs[e].to].push_back(e);
+    ++indeg[arcs[e].to];
+  }
+  std::vector<int> queue;
+  for (int n = 0; n < N; ++n)
+    if (indeg[n] == 0) queue.push_back(n);
+  std::vector<char> gone(N, 0);
+  while (!queue.empty()) {
+    const int n = queue.back();
+    queue.pop_back();
+    gone[n] = 1;
+    for (int e : out[n])
+      if (--indeg[arcs[e].to] == 0) queue.push_back(arcs[e].to);
+  }
+  int x = -1;
+  for (int n = 0; n < N && x < 0; ++n)
+    if (!gone[n]) x = n;
+  if (x < 0) return;
+  // Every node left has an arc from another node left: walk them backwards.
+  std::vector<int> seen_at(N, -1), path;
+  while (seen_at[x] < 0) {
+    seen_at[x] = static_cast<int>(path.size());
+    int e = -1;
+    for (int c : in[x])
+      if (!gone[arcs[c].from]) {
+        e = c;
+        break;
+      }
+    path.push_back(e);
+    x = arcs[e].from;
+  }
+  std::vector<int> cycle(path.begin() + seen_at[x], path.end());
+  std::reverse(cycle.begin(), cycle.end());  // now in precedence order
+  // Start at an objective (a gap node sits between two of them).
+  while (arcs[cycle.front()].from >= A) std::rotate(cycle.begin(), cycle.begin() + 1, cycle.end());
+  std::vector<std::string> parts;
+  int arrived = -1;  // the atom the previous arc ended at
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    const Arc& a = arcs[cycle[i]];
+    if (a.atom_from >= 0 && arrived >= 0 && a.atom_from != arrived) {
+      const auto& g = *joint_of[a.atom_from];
+      parts.push_back(fmt::format("{} and {} are one joint step ({})", obj_name(p, arrived), obj_name(p, a.atom_from),
+                                  op_where(g)));
+    }
+    if (a.why == Why::Vehicle) {
+      parts.push_back(fmt::format("{} flies {} before {}", p.m().vehicle(a.who).id, obj_name(p, a.atom_from),
+                                  obj_name(p, a.atom_to)));
+      arrived = a.atom_to;
+    } else if (a.atom_to < 0) {
+      // Into a gap node: the next arc leaves it.
+      const Arc& b = arcs[cycle[i + 1]];
+      parts.push_back(fmt::format("{} comes before {} ({})", obj_name(p, a.atom_from), obj_name(p, b.atom_to),
+                                  op_where(all_gaps[a.who])));
+      arrived = b.atom_to;
+      ++i;
+    }
+  }
+  if (arcs[cycle.front()].atom_from != arrived) {
+    const auto& g = *joint_of[arrived];
+    parts.push_back(fmt::format("{} and {} are one joint step ({})", obj_name(p, arrived),
+                                obj_name(p, arcs[cycle.front()].atom_from), op_where(g)));
+  }
+  std::string chain;
+  for (const auto& s : parts) chain += (chain.empty() ? "" : "; ") + s;
+  errs.push_back("`.` as assignment order: no global sequence of assignments exists (the spec's order and the "
+                 "flight orders form a cycle): " +
+                 chain);
+}
+
 void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, std::vector<std::string>& errs,
                   bool sync_instants, bool windows) {
   const int A = p.atom_count();
@@ -129,17 +249,11 @@ void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, s
   auto start = [&](int a) { return mp.by_atom[a].so->start; };
   auto end = [&](int a) { return mp.by_atom[a].so->end; };
   auto tol = [&](double t) { return o.tolerance * std::max(1.0, std::abs(t)); };
+  if (p.dot == mission::DotSemantics::Assignment) check_assignment_order(p, mp, selected, errs);
   for (const auto& gap : detail::gaps(p.term, selected)) {
     if (gap.before.empty() || gap.after.empty()) continue;
-    if (!gap.sync && p.dot == mission::DotSemantics::Assignment) {
-      for (int b : gap.before)
-        for (int c : gap.after)
-          if (mp.by_atom[b].vehicle == mp.by_atom[c].vehicle && end(b) > start(c) + tol(start(c)))
-            errs.push_back(fmt::format("{}: {} flies {} (starts {}) before {} ends ({}), but {} orders them",
-                                       op_where(gap), p.m().vehicle(mp.by_atom[b].vehicle).id, obj_name(p, c),
-                                       fmt_t(start(c)), obj_name(p, b), fmt_t(end(b)), op_where(gap)));
-      continue;
-    }
+    // Under assignment semantics `.` is an order of assignment only (above).
+    if (!gap.sync && p.dot == mission::DotSemantics::Assignment) continue;
     int last = *std::max_element(gap.before.begin(), gap.before.end(),
                                  [&](int x, int y) { return end(x) < end(y); });
     int first = *std::min_element(gap.after.begin(), gap.after.end(),

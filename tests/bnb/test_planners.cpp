@@ -128,3 +128,64 @@ TEST_CASE("after an S, only the first operand of `~` starts at the synchronized 
   CHECK(b.plan->cost == Approx(e.plan->cost).epsilon(1e-9));
   CHECK(schedule::verify(f.problem, *b.plan).empty());
 }
+
+TEST_CASE("assignment order: t1 . t2 . t3 costs 30, not 20, for every planner (issue 15)", "[bnb][dot]") {
+  // v1 is near t3 and t1; flying t3 first would give 20, but `.` orders the
+  // assignments: t1 before t2 before t3, also on v1.
+  auto f = bnb_test::make(
+      R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 1000], "speed": 10}])",
+      R"([{"id": "t1", "position": [200, 0], "duration": 0}, {"id": "t2", "position": [0, 1100], "duration": 0},
+          {"id": "t3", "position": [100, 0], "duration": 0}])",
+      "t1 . t2 . t3", mission::CostKind::Minmax, mission::DotSemantics::Assignment);
+  schedule::EnumeratePlanner en;
+  bnb::BnbPlanner bb;
+  bnb::GreedyPlanner gr;
+  bnb::Alg1Planner a1;
+  const auto e = en.solve(f.problem, {}, {});
+  const auto b = bb.solve(f.problem, {}, {});
+  REQUIRE(e.plan);
+  REQUIRE(b.plan);
+  CHECK(e.plan->cost == Approx(30.0));
+  CHECK(b.status == schedule::Status::Optimal);
+  CHECK(b.plan->cost == Approx(30.0));
+  CHECK(schedule::verify(f.problem, *b.plan).empty());
+  for (schedule::Planner* pl : std::initializer_list<schedule::Planner*>{&gr, &a1}) {
+    const auto r = pl->solve(f.problem, {}, {});
+    INFO(pl->name());
+    REQUIRE(r.plan);
+    CHECK(schedule::verify(f.problem, *r.plan).empty());
+    CHECK(r.plan->cost >= 30.0 - 1e-9);
+    CHECK(r.plan->lower_bound <= 30.0 + 1e-9);
+  }
+  // v1 flies t1 before t3.
+  const auto& v1 = b.plan->vehicles[0].schedule;
+  REQUIRE(v1.size() == 2);
+  CHECK(v1[0].task == "t1");
+  CHECK(v1[1].task == "t3");
+}
+
+TEST_CASE("assignment order: the planners never return the cycle of (a . b) || (c . d) (issue 15)", "[bnb][dot]") {
+  // d and a are next to v1, b and c next to v2, and every other placement is
+  // far: the per-vehicle reading's optimum v1: d, a and v2: b, c is a cycle.
+  auto f = bnb_test::make(
+      R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [5000, 0], "speed": 10}])",
+      R"([{"id": "a", "position": [200, 0], "duration": 0}, {"id": "b", "position": [5000, 100], "duration": 0},
+          {"id": "c", "position": [5000, 200], "duration": 0}, {"id": "d", "position": [100, 0], "duration": 0}])",
+      "(a . b) || (c . d)", mission::CostKind::Minmax, mission::DotSemantics::Assignment);
+  schedule::EnumeratePlanner en;
+  bnb::BnbPlanner bb;
+  bnb::GreedyPlanner gr;
+  const auto e = en.solve(f.problem, {}, {});
+  REQUIRE(e.plan);
+  CHECK(schedule::verify(f.problem, *e.plan).empty());
+  // The cycle would cost 20 (v1: d at 10, a at 20; v2: b at 10, c at 20).
+  CHECK(e.plan->cost > 20.0 + 1);
+  for (schedule::Planner* pl : std::initializer_list<schedule::Planner*>{&bb, &gr}) {
+    const auto r = pl->solve(f.problem, {}, {});
+    INFO(pl->name());
+    REQUIRE(r.plan);
+    CHECK(schedule::verify(f.problem, *r.plan).empty());
+    CHECK(r.plan->cost >= e.plan->cost - 1e-6);
+  }
+  CHECK(bb.solve(f.problem, {}, {}).plan->cost == Approx(e.plan->cost));
+}

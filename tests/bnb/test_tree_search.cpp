@@ -30,10 +30,9 @@ std::string six_vehicles() {
 
 }  // namespace
 
-TEST_CASE("the compiled enabling and joint moves equal spec::moves() along random traces") {
-  // Six vehicles open to every task, so every initial set has a joint move
-  // with distinct vehicles (the search drops only infeasible ones).
-  rc::prop("offered moves == spec::moves", [] {
+namespace {
+void check_offered_moves(mission::DotSemantics dot) {
+  {
     const auto r = *bnb_test::gen_random_spec(6);
     std::string spec = r.spec;
     // Bare atoms only: explicit vehicles could make joint moves infeasible.
@@ -43,7 +42,7 @@ TEST_CASE("the compiled enabling and joint moves equal spec::moves() along rando
       std::size_t end = tasks.find(']', at);
       tasks.erase(at, end - at + 1);
     }
-    auto f = bnb_test::make(six_vehicles(), tasks, spec);
+    auto f = bnb_test::make(six_vehicles(), tasks, spec, mission::CostKind::Cumulative, dot);
     RC_LOG() << spec << "\n";
     spec::State s = f.problem.term;
     std::vector<std::vector<int>> prefix;
@@ -63,7 +62,18 @@ TEST_CASE("the compiled enabling and joint moves equal spec::moves() along rando
     auto end = bnb::testing::offered_moves(f.problem, prefix);
     RC_ASSERT(end.has_value());
     RC_ASSERT(end->empty());
-  });
+  }
+}
+}  // namespace
+
+TEST_CASE("the compiled enabling and joint moves equal spec::moves() along random traces") {
+  // Six vehicles open to every task, so every initial set has a joint move
+  // with distinct vehicles (the search drops only infeasible ones).
+  rc::prop("offered moves == spec::moves", [] { check_offered_moves(mission::DotSemantics::Completion); });
+  // Under assignment semantics the search plays the global sequence of
+  // assignments, a trace of the same term (issue 15): the same moves.
+  rc::prop("offered moves == spec::moves, `.` as assignment order",
+           [] { check_offered_moves(mission::DotSemantics::Assignment); });
 }
 
 TEST_CASE("tree search proves small optima") {
