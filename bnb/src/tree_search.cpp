@@ -80,13 +80,17 @@ struct Child {
   int first = 0;    // joint move: objectives in the depth's pool
   int count = 0;
   double start = 0;
+  double rank = 0;        // own bound + resulting cost when the children are ranked so, else 0
+  double lb = kNaN;       // that bound, handed to enter() (NaN: not computed)
   double key1 = 0, key2 = 0;
   int order = 0;
 };
 
-// Cheapest resulting cost first, then earliest end, then generation order
-// (a total order: the search is deterministic).
+// Lowest rank first (own bound plus resulting cost, when computed), then
+// cheapest resulting cost, then earliest end, then generation order (a total order: the search is
+// deterministic).
 bool child_less(const Child& x, const Child& y) {
+  if (x.rank != y.rank) return x.rank < y.rank;
   if (x.key1 != y.key1) return x.key1 < y.key1;
   if (x.key2 != y.key2) return x.key2 < y.key2;
   return x.order < y.order;
@@ -277,10 +281,12 @@ class Engine {
   void apply(const Child& c, int depth);
   void apply_move(const Child& c, const int* joint);
   bool regenerate(int depth);
+  void order_children(int depth);
   double bound();
   double work(int n);
   double w_atom(int a) const;
   double mst();
+  bool flow_cut(double T);
   double ef(int n, double tin) const;
   void leaf();
   double leaf_cost() const;
@@ -344,6 +350,8 @@ class Engine {
   std::vector<std::vector<int>> seq_;
   double last_start_ = -kInf;
   bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`
+  double pending_lb_ = kNaN;  // the bound of the child applied last, if known (enter() uses it)
+  double node_cost_ = 0;      // rough operations per bound evaluation
   double prefix_sum_ = 0;
   std::vector<std::pair<int*, int>> itrail_;
   std::vector<std::pair<double*, double>> dtrail_;
@@ -351,6 +359,7 @@ class Engine {
   // Scratch.
   std::vector<int> enabled_, pending_;
   std::vector<int> units_;
+  std::vector<double> units_w_;  // by entry of units_: its remaining work (as in W_in)
   bool composite_alt_ = false;
   std::uint64_t live_mask_ = 0;       // bound(): vehicles allowed on a remaining objective (V <= 64)
   std::vector<std::uint64_t> vmask_;  // by atom: its allowed vehicles (V <= 64)
@@ -358,6 +367,9 @@ class Engine {
   std::vector<std::vector<int>> pool_;
   std::vector<double> lbs_;
   std::vector<double> mst_dist_;
+  std::vector<char> flow_allowed_;
+  std::vector<double> flow_, flow_in_, flow_out_;
+  std::vector<int> flow_prev_;
   std::vector<char> mst_in_;
 
   // Incumbent.
@@ -1021,7 +1033,10 @@ void Engine::gen_joint(int s, int depth, bool canonical, double sumc, double max
   }
 }
 
-void Engine::apply(const Child& c, int depth) { apply_move(c, pool_[depth].data() + c.first); }
+void Engine::apply(const Child& c, int depth) {
+  apply_move(c, pool_[depth].data() + c.first);
+  pending_lb_ = c.lb;
+}
 
 void Engine::apply_move(const Child& c, const int* joint) {
   floor_reset_ = false;
@@ -1077,15 +1092,19 @@ double Engine::work(int n) {
       if (placed_[N.atom]) return 0.0;
       units_.push_back(unit_of_atom_[N.atom]);
       live_mask_ |= vmask_[N.atom];
-      return w_atom(N.atom);
+      units_w_.push_back(w_atom(N.atom));
+      return units_w_.back();
     case Op::Alt: {
       if (chosen_[n] >= 0) return work(N.kids[chosen_[n]]);
       if (N.atom_alt) {
-        if (unit_of_node_[n] >= 0) units_.push_back(unit_of_node_[n]);
         double b = kInf;
         for (int k : N.kids) {
           b = std::min(b, w_atom(nodes_[k].atom));
           live_mask_ |= vmask_[nodes_[k].atom];
+        }
+        if (unit_of_node_[n] >= 0) {
+          units_.push_back(unit_of_node_[n]);
+          units_w_.push_back(b);
         }
         return b;
       }
@@ -1179,6 +1198,7 @@ double Engine::ef(int n, double tin) const {
 
 double Engine::bound() {
   units_.clear();
+  units_w_.clear();
   composite_alt_ = false;
   live_mask_ = 0;
   double W = work(root_);
@@ -1214,7 +1234,113 @@ double Engine::bound() {
     }
   }
   if (W <= 0) level = -kInf;
-  return std::max({maxc, level, ef(root_, release_)});
+  const double lb = std::max({maxc, level, ef(root_, release_)});
+  // Below the incumbent, ask whether the remaining work fits at all.
+  const double T = prune_ - tol(prune_);
+  if (std::isfinite(T) && lb < T && !composite_alt_ && flow_cut(T)) return T;
+  return lb;
+}
+
+// Minmax: can the remaining work be shared out so that every vehicle ends by
+// T? Each remaining unit (an atom, or an undecided `+` of atoms) needs its
+// work w (as in W_in) from one vehicle that could end it by T on its own
+// (ready time, time to reach it, gap bounds); vehicle v has T - r_v to
+// give. The fractional version is a flow from units to vehicles; when its
+// maximum falls short of the total work, no completion ends by T (every
+// real completion is an integral such flow). True = cut.
+bool Engine::flow_cut(double T) {
+  const std::size_t U = units_.size();
+  if (U == 0 || U > 64 || V_ > 64) return false;
+  const std::size_t NV = static_cast<std::size_t>(V_);
+  flow_allowed_.assign(U * NV, 0);
+  flow_.assign(U * NV, 0.0);
+  double W = 0;
+  for (std::size_t u = 0; u < U; ++u) {
+    W += units_w_[u];
+    bool any = false;
+    for (int a : unit_members_[units_[u]]) {
+      if (dead_[a]) continue;
+      const double ab = atom_bound(a);
+      for (int j : atom_objs_[a]) {
+        const Obj& ob = objs_[j];
+        const int v = ob.vehicle;
+        const double e = std::max(vready_[v] + reach(v, vloc_[v], j), ab) + ob.dur;
+        if (e <= T + tol(T)) {
+          flow_allowed_[u * NV + static_cast<std::size_t>(v)] = 1;
+          any = true;
+        }
+      }
+    }
+    if (!any) return true;
+  }
+  if (!(W > 0)) return false;
+  const double eps = 1e-12 * std::max(1.0, W);
+  std::vector<double>& in = flow_in_;    // by unit: work routed so far
+  std::vector<double>& out = flow_out_;  // by vehicle: time used so far
+  in.assign(U, 0.0);
+  out.assign(NV, 0.0);
+  // Augmenting paths (BFS): s -> unit -> vehicle (-> unit back along flow -> vehicle)* -> t.
+  std::vector<int>& prev = flow_prev_;  // nodes: units 0..U-1, vehicles U..U+V-1
+  std::vector<int> queue;
+  double total = 0;
+  for (int iter = 0; iter < 4 * static_cast<int>(U * NV) + 8; ++iter) {
+    prev.assign(U + NV, -2);
+    queue.clear();
+    for (std::size_t u = 0; u < U; ++u)
+      if (units_w_[u] - in[u] > eps) {
+        prev[u] = -1;
+        queue.push_back(static_cast<int>(u));
+      }
+    int sink_from = -1;
+    for (std::size_t qi = 0; qi < queue.size() && sink_from < 0; ++qi) {
+      const int x = queue[qi];
+      if (x < static_cast<int>(U)) {
+        for (std::size_t v = 0; v < NV; ++v) {
+          const int y = static_cast<int>(U + v);
+          if (!flow_allowed_[static_cast<std::size_t>(x) * NV + v] || prev[y] != -2) continue;
+          prev[y] = x;
+          if (T - vready_[v] - out[v] > eps) {
+            sink_from = y;
+            break;
+          }
+          queue.push_back(y);
+        }
+      } else {
+        const std::size_t v = static_cast<std::size_t>(x) - U;
+        for (std::size_t u = 0; u < U; ++u)
+          if (prev[u] == -2 && flow_[u * NV + v] > eps) {
+            prev[u] = x;
+            queue.push_back(static_cast<int>(u));
+          }
+      }
+    }
+    if (sink_from < 0) break;
+    // Bottleneck along the path.
+    const std::size_t vt = static_cast<std::size_t>(sink_from) - U;
+    double d = T - vready_[vt] - out[vt];
+    int y = sink_from;
+    while (prev[y] != -1) {
+      const int x = prev[y];
+      if (x >= static_cast<int>(U))  // backward: vehicle x -> unit y undoes flow y -> x
+        d = std::min(d, flow_[static_cast<std::size_t>(y) * NV + (static_cast<std::size_t>(x) - U)]);
+      y = x;
+    }
+    d = std::min(d, units_w_[static_cast<std::size_t>(y)] - in[static_cast<std::size_t>(y)]);
+    in[static_cast<std::size_t>(y)] += d;
+    out[vt] += d;
+    y = sink_from;
+    while (prev[y] != -1) {
+      const int x = prev[y];
+      if (x < static_cast<int>(U))
+        flow_[static_cast<std::size_t>(x) * NV + (static_cast<std::size_t>(y) - U)] += d;
+      else
+        flow_[static_cast<std::size_t>(y) * NV + (static_cast<std::size_t>(x) - U)] -= d;
+      y = x;
+    }
+    total += d;
+    if (total >= W - eps) return false;
+  }
+  return total < W - 1e-6 * std::max(1.0, W);
 }
 
 // ---------------------------------------------------------------- driver
@@ -1333,7 +1459,9 @@ int Engine::enter(int depth) {
     leaf();
     return stopped_ ? -1 : 0;
   }
-  const double lb = bound();
+  const double known = pending_lb_;
+  pending_lb_ = kNaN;
+  const double lb = std::isnan(known) ? bound() : known;
   if (lb >= prune_ - tol(prune_)) {
     ++st_.pruned;
     return 0;
@@ -1349,9 +1477,30 @@ int Engine::enter(int depth) {
     stop_status_ = Status::Error;
     return -1;
   }
+  order_children(depth);
+  return buf_[depth].empty() ? 0 : 1;
+}
+
+// When it is cheap (few children times the cost of one bound), each child's
+// own bound is computed and the children are explored by that bound plus
+// their resulting cost; enter() then reuses the bound. Otherwise by
+// resulting cost.
+void Engine::order_children(int depth) {
   auto& kids = buf_[depth];
+  if (kids.size() > 1 && static_cast<double>(kids.size()) * node_cost_ <= 2e6) {
+    for (Child& c : kids) {
+      const Mark mk = mark();
+      apply(c, depth);
+      c.lb = done_[root_] ? leaf_cost() : bound();
+      // The bound alone prefers children that postpone work; adding the
+      // resulting cost found optima earlier on the layered missions
+      // (docs/results.md).
+      c.rank = c.lb + c.key1;
+      undo(mk);
+    }
+    pending_lb_ = kNaN;
+  }
   std::sort(kids.begin(), kids.end(), child_less);
-  return kids.empty() ? 0 : 1;
 }
 
 bool Engine::regenerate(int depth) {
@@ -1360,7 +1509,7 @@ bool Engine::regenerate(int depth) {
     stop_status_ = Status::Error;
     return false;
   }
-  std::sort(buf_[depth].begin(), buf_[depth].end(), child_less);
+  order_children(depth);
   return true;
 }
 
@@ -1530,6 +1679,7 @@ bool Engine::setup(std::string& err) {
   const double per_obj = !pred_off_.empty() ? 8.0 : !static_in_.empty() ? 2.0 : static_cast<double>(widest);
   const double units = mst_ok_ ? static_cast<double>(unit_members_.size()) : 0.0;
   const double node_cost = static_cast<double>(objs_.size()) * per_obj + units * units + static_cast<double>(N);
+  node_cost_ = node_cost;
   long long interval = 1024;
   while (interval > 1 && static_cast<double>(interval) * node_cost > 4e6) interval /= 2;
   poll_mask_ = interval - 1;
