@@ -286,6 +286,8 @@ class Engine {
   double work(int n);
   double w_atom(int a) const;
   double mst();
+  void first_legs();
+  double water_level(double W, bool with_legs);
   bool flow_cut(double T);
   double ef(int n, double tin) const;
   void leaf();
@@ -370,6 +372,7 @@ class Engine {
   std::vector<char> flow_allowed_;
   std::vector<double> flow_, flow_in_, flow_out_;
   std::vector<int> flow_prev_;
+  std::vector<double> delta_;  // by vehicle: see first_legs()
   std::vector<char> mst_in_;
 
   // Incumbent.
@@ -1201,7 +1204,8 @@ double Engine::bound() {
   units_w_.clear();
   composite_alt_ = false;
   live_mask_ = 0;
-  double W = work(root_);
+  const double W_in = work(root_);
+  double W = W_in;
   if (mst_ok_ && !composite_alt_) W = std::max(W, mst());
   double sumc = 0, maxc = 0;
   for (int v = 0; v < V_; ++v) {
@@ -1212,28 +1216,13 @@ double Engine::bound() {
   // when it flies; that is at least 0 unless a start state has ready < 0.
   if (!minmax_) return sumc + W + neg_ready_;
   // Water level: the vehicles together must absorb W after their ready times.
-  double r[64];
-  std::vector<double> rv;
-  double* rr = r;
-  if (V_ > 64) {
-    rv.resize(V_);
-    rr = rv.data();
-  }
   // Only the vehicles allowed on some remaining objective absorb work.
-  int n = 0;
-  for (int v = 0; v < V_; ++v)
-    if (V_ > 64 || ((live_mask_ >> v) & 1U)) rr[n++] = vready_[v];
-  std::sort(rr, rr + n);
-  double level = -kInf, acc = 0;
-  for (int i = 0; i < n; ++i) {
-    acc += rr[i];
-    const double T = (W + acc) / (i + 1);
-    if (i + 1 == n || T <= rr[i + 1]) {
-      level = T;
-      break;
-    }
-  }
-  if (W <= 0) level = -kInf;
+  first_legs();
+  double level = water_level(W, false);
+  // A vehicle that flies anything more first flies from its place to it:
+  // W_in counts that unit at its cheapest, so the vehicle loses the excess
+  // of its cheapest first leg (delta_) on top of its share of W_in.
+  level = std::max(level, water_level(W_in, true));
   const double lb = std::max({maxc, level, ef(root_, release_)});
   // Below the incumbent, ask whether the remaining work fits at all.
   const double T = prune_ - tol(prune_);
@@ -1241,10 +1230,53 @@ double Engine::bound() {
   return lb;
 }
 
+// delta_[v]: the least excess, over the remaining units v may fly, of
+// flying the unit first (its duration plus v's direct leg from its place)
+// over the unit's work in W_in; 0 when V > 64 or no unit is left.
+void Engine::first_legs() {
+  delta_.assign(V_, V_ > 64 ? 0.0 : kInf);
+  if (V_ > 64) return;
+  for (std::size_t u = 0; u < units_.size(); ++u)
+    for (int a : unit_members_[units_[u]]) {
+      if (dead_[a]) continue;
+      for (int j : atom_objs_[a]) {
+        const Obj& ob = objs_[j];
+        const int v = ob.vehicle;
+        delta_[v] = std::min(delta_[v], std::max(0.0, ob.dur + travel(v, vloc_[v], j) - units_w_[u]));
+      }
+    }
+  for (double& d : delta_)
+    if (!std::isfinite(d)) d = 0.0;
+}
+
+// The least T with sum over the vehicles allowed on a remaining unit of
+// max(0, T - r_v (- delta_v)) >= W; -inf when W <= 0.
+double Engine::water_level(double W, bool with_legs) {
+  if (W <= 0) return -kInf;
+  double r[64];
+  std::vector<double> rv;
+  double* rr = r;
+  if (V_ > 64) {
+    rv.resize(V_);
+    rr = rv.data();
+  }
+  int n = 0;
+  for (int v = 0; v < V_; ++v)
+    if (V_ > 64 || ((live_mask_ >> v) & 1U)) rr[n++] = vready_[v] + (with_legs ? delta_[v] : 0.0);
+  std::sort(rr, rr + n);
+  double acc = 0;
+  for (int i = 0; i < n; ++i) {
+    acc += rr[i];
+    const double T = (W + acc) / (i + 1);
+    if (i + 1 == n || T <= rr[i + 1]) return T;
+  }
+  return -kInf;
+}
+
 // Minmax: can the remaining work be shared out so that every vehicle ends by
 // T? Each remaining unit (an atom, or an undecided `+` of atoms) needs its
 // work w (as in W_in) from one vehicle that could end it by T on its own
-// (ready time, time to reach it, gap bounds); vehicle v has T - r_v to
+// (ready time, time to reach it, gap bounds); vehicle v has T - r_v - delta_v to
 // give. The fractional version is a flow from units to vehicles; when its
 // maximum falls short of the total work, no completion ends by T (every
 // real completion is an integral such flow). True = cut.
@@ -1299,7 +1331,7 @@ bool Engine::flow_cut(double T) {
           const int y = static_cast<int>(U + v);
           if (!flow_allowed_[static_cast<std::size_t>(x) * NV + v] || prev[y] != -2) continue;
           prev[y] = x;
-          if (T - vready_[v] - out[v] > eps) {
+          if (T - vready_[v] - delta_[v] - out[v] > eps) {
             sink_from = y;
             break;
           }
@@ -1317,7 +1349,7 @@ bool Engine::flow_cut(double T) {
     if (sink_from < 0) break;
     // Bottleneck along the path.
     const std::size_t vt = static_cast<std::size_t>(sink_from) - U;
-    double d = T - vready_[vt] - out[vt];
+    double d = T - vready_[vt] - delta_[vt] - out[vt];
     int y = sink_from;
     while (prev[y] != -1) {
       const int x = prev[y];

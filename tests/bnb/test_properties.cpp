@@ -149,3 +149,43 @@ TEST_CASE("bnb equals enumerate on random instances") {
   rc::prop("cumulative, assignment", [] { check_instance(mission::CostKind::Cumulative, mission::DotSemantics::Assignment); });
   rc::prop("minmax, assignment", [] { check_instance(mission::CostKind::Minmax, mission::DotSemantics::Assignment); });
 }
+
+// Layered UxAS-style missions (issue 15): `(t1 || t2 ...) . (... ) . ...`
+// under `.` as assignment order, where the search opens one layer at a time,
+// lifts its canonical floor between layers and cuts by the flow bound.
+TEST_CASE("bnb equals enumerate on random layered missions under assignment order", "[dot]") {
+  rc::prop("layers", [] {
+    const int V = *rc::gen::inRange(2, 4);
+    const int T = *rc::gen::inRange(3, 7);
+    std::string vs = "[", ts = "[", spec = "(";
+    for (int v = 0; v < V; ++v)
+      vs += fmt::format("{}{{\"id\": \"v{}\", \"position\": [{}, {}], \"speed\": {}}}", v ? "," : "", v + 1,
+                        *rc::gen::inRange(0, 1000), *rc::gen::inRange(0, 1000), *rc::gen::inRange(5, 30));
+    for (int t = 0; t < T; ++t) {
+      ts += fmt::format("{}{{\"id\": \"t{}\", \"position\": [{}, {}], \"duration\": {}}}", t ? "," : "", t,
+                        *rc::gen::inRange(0, 1000), *rc::gen::inRange(0, 1000),
+                        *rc::gen::inRange(0, 4) == 0 ? 0 : *rc::gen::inRange(1, 100));
+      if (t > 0) spec += *rc::gen::inRange(0, 5) < 2 ? ") . (" : " || ";
+      spec += fmt::format("t{}", t);
+    }
+    spec += ")";
+    const auto cost = *rc::gen::element(mission::CostKind::Minmax, mission::CostKind::Cumulative);
+    auto f = bnb_test::make(vs + "]", ts + "]", spec, cost, mission::DotSemantics::Assignment);
+    RC_PRE(schedule::enumerate_candidates(f.problem) <= 30000.0);
+    RC_LOG() << spec << "\n" << vs << "]\n" << ts << "]\n";
+    schedule::EnumeratePlanner en;
+    bnb::BnbPlanner bb;
+    const auto e = en.solve(f.problem, {}, {});
+    const auto b = bb.solve(f.problem, {}, {});
+    RC_ASSERT(e.plan.has_value());
+    RC_ASSERT(b.plan.has_value());
+    RC_LOG() << "enumerate " << e.plan->cost << "\n" << schedule_text(*e.plan) << "bnb " << b.plan->cost << "\n"
+             << schedule_text(*b.plan);
+    RC_ASSERT(b.status == schedule::Status::Optimal);
+    RC_ASSERT(close(b.plan->cost, e.plan->cost));
+    RC_ASSERT(schedule::verify(f.problem, *b.plan).empty());
+    schedule::SolveOptions off;
+    off.extra = {{"dominance", "off"}};
+    RC_ASSERT(close(bb.solve(f.problem, off, {}).plan->cost, e.plan->cost));
+  });
+}
