@@ -370,7 +370,7 @@ class Engine {
   std::vector<double> lbs_;
   std::vector<double> mst_dist_;
   std::vector<char> flow_allowed_;
-  std::vector<double> flow_, flow_in_, flow_out_;
+  std::vector<double> flow_, flow_in_, flow_out_, flow_lose_;
   std::vector<int> flow_prev_;
   std::vector<double> delta_;  // by vehicle: see first_legs()
   std::vector<char> mst_in_;
@@ -1276,16 +1276,20 @@ double Engine::water_level(double W, bool with_legs) {
 // Minmax: can the remaining work be shared out so that every vehicle ends by
 // T? Each remaining unit (an atom, or an undecided `+` of atoms) needs its
 // work w (as in W_in) from one vehicle that could end it by T on its own
-// (ready time, time to reach it, gap bounds); vehicle v has T - r_v - delta_v to
-// give. The fractional version is a flow from units to vehicles; when its
-// maximum falls short of the total work, no completion ends by T (every
-// real completion is an integral such flow). True = cut.
+// (ready time, time to reach it, gap bounds); vehicle v has T - r_v to
+// give, less the excess of its cheapest first leg among those units (see
+// first_legs()). The fractional version is a flow from units to vehicles;
+// when its maximum falls short of the total work, no completion ends by T
+// (every real completion is an integral such flow). True = cut.
 bool Engine::flow_cut(double T) {
   const std::size_t U = units_.size();
   if (U == 0 || U > 64 || V_ > 64) return false;
   const std::size_t NV = static_cast<std::size_t>(V_);
   flow_allowed_.assign(U * NV, 0);
   flow_.assign(U * NV, 0.0);
+  // The first-leg excess over the units v could still end by T only.
+  std::vector<double>& lose = flow_lose_;
+  lose.assign(NV, kInf);
   double W = 0;
   for (std::size_t u = 0; u < U; ++u) {
     W += units_w_[u];
@@ -1300,6 +1304,8 @@ bool Engine::flow_cut(double T) {
         if (e <= T + tol(T)) {
           flow_allowed_[u * NV + static_cast<std::size_t>(v)] = 1;
           any = true;
+          lose[static_cast<std::size_t>(v)] =
+              std::min(lose[static_cast<std::size_t>(v)], std::max(0.0, ob.dur + travel(v, vloc_[v], j) - units_w_[u]));
         }
       }
     }
@@ -1331,7 +1337,7 @@ bool Engine::flow_cut(double T) {
           const int y = static_cast<int>(U + v);
           if (!flow_allowed_[static_cast<std::size_t>(x) * NV + v] || prev[y] != -2) continue;
           prev[y] = x;
-          if (T - vready_[v] - delta_[v] - out[v] > eps) {
+          if (T - vready_[v] - lose[v] - out[v] > eps) {
             sink_from = y;
             break;
           }
@@ -1349,7 +1355,7 @@ bool Engine::flow_cut(double T) {
     if (sink_from < 0) break;
     // Bottleneck along the path.
     const std::size_t vt = static_cast<std::size_t>(sink_from) - U;
-    double d = T - vready_[vt] - delta_[vt] - out[vt];
+    double d = T - vready_[vt] - lose[vt] - out[vt];
     int y = sink_from;
     while (prev[y] != -1) {
       const int x = prev[y];
