@@ -1527,6 +1527,13 @@ void Engine::order_children(int depth) {
   auto& kids = buf_[depth];
   if (kids.size() > 1 && static_cast<double>(kids.size()) * node_cost_ <= 2e6) {
     for (Child& c : kids) {
+      // Its resulting cost is a lower bound already; past the incumbent the
+      // child is cut on entry whatever its bound.
+      if (c.key1 >= prune_ - tol(prune_)) {
+        c.lb = c.key1;
+        c.rank = kInf;
+        continue;
+      }
       const Mark mk = mark();
       apply(c, depth);
       c.lb = done_[root_] ? leaf_cost() : bound();
