@@ -6,6 +6,7 @@ add_library(spaplan_formulation
   src/structure.cpp
   src/milp.cpp
   src/refine.cpp
+  src/refine_plan.cpp
   src/planners.cpp
 )
 add_library(spaplan::formulation ALIAS spaplan_formulation)

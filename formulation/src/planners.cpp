@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "spaplan/formulation/milp.hpp"
 #include "spaplan/formulation/refine.hpp"
@@ -59,7 +60,12 @@ SolveResult finish(const schedule::Problem& p, const schedule::SolveOptions& o, 
   schedule::add_waypoints(p, plan, o.loiter);
   std::string note = refine_plan(p, plan, o, stop);
   if (!note.empty()) message += (message.empty() ? "" : "; ") + note;
-  plan.stats["gap"] = gap_of(plan.cost, plan.lower_bound);
+  // No bound, no gap (e.g. after a refinement without a bound for variable
+  // speeds).
+  if (!std::isfinite(plan.lower_bound))
+    plan.stats.erase("gap");
+  else
+    plan.stats["gap"] = gap_of(plan.cost, plan.lower_bound);
   plan.stats["seconds"] = stop.elapsed();
   SolveResult r;
   r.status = plan.status;

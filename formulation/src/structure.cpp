@@ -210,7 +210,7 @@ std::vector<std::vector<double>> leg_distances(const schedule::Problem& p, const
     mission::Point pos = m.vehicle(static_cast<int>(v)).position;
     for (const schedule::Step& s : a.sequences[v]) {
       const auto& opt = m.options(p.atoms[s.atom].task, static_cast<int>(v))[s.option];
-      out[v].push_back(m.travel_distance(pos, opt.entry));
+      out[v].push_back(m.travel_distance(static_cast<int>(v), pos, opt.entry));
       pos = opt.exit;
     }
   }

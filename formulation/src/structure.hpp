@@ -88,7 +88,9 @@ schedule::Timing timing_with_legs(const schedule::Problem& p, const schedule::As
                                   const std::vector<std::vector<double>>& leg_time,
                                   const std::vector<Difference>& extra = {});
 
-// Distance of each leg of an assignment, by vehicle and position.
+// Length of each leg of an assignment, by vehicle and position: the
+// verifier's (Mission::travel_distance for that vehicle, so Dubins legs
+// at its turn radius).
 std::vector<std::vector<double>> leg_distances(const schedule::Problem& p, const schedule::Assignment& a);
 
 }  // namespace spaplan::formulation::detail

@@ -165,6 +165,14 @@ int Mission::task_index(const std::string& id) const {
   return it == task_ids_.end() ? -1 : it->second;
 }
 
+Mission Mission::at_max_speed() const {
+  // A copy shares the router (built from the nominal speeds) and keeps the
+  // options' durations; travel_time reads the vehicles' speed.
+  Mission m = *this;
+  for (Vehicle& v : m.s_.vehicles) v.speed = v.min_speed = v.max_speed;
+  return m;
+}
+
 // travel_distance and travel_path: routing.cpp.
 
 }  // namespace spaplan::mission

@@ -157,6 +157,24 @@ class Adapter : public Ipopt::TNLP {
   std::vector<Entry> hes_;
 };
 
+const char* return_name(Ipopt::SolverReturn r) {
+  switch (r) {
+    case Ipopt::SUCCESS: return "SUCCESS";
+    case Ipopt::MAXITER_EXCEEDED: return "MAXITER_EXCEEDED";
+    case Ipopt::CPUTIME_EXCEEDED: return "CPUTIME_EXCEEDED";
+    case Ipopt::STOP_AT_TINY_STEP: return "STOP_AT_TINY_STEP";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "STOP_AT_ACCEPTABLE_POINT";
+    case Ipopt::LOCAL_INFEASIBILITY: return "LOCAL_INFEASIBILITY";
+    case Ipopt::USER_REQUESTED_STOP: return "USER_REQUESTED_STOP";
+    case Ipopt::FEASIBLE_POINT_FOUND: return "FEASIBLE_POINT_FOUND";
+    case Ipopt::DIVERGING_ITERATES: return "DIVERGING_ITERATES";
+    case Ipopt::RESTORATION_FAILURE: return "RESTORATION_FAILURE";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "ERROR_IN_STEP_COMPUTATION";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "INVALID_NUMBER_DETECTED";
+    default: return "OTHER";
+  }
+}
+
 class IpoptSolverImpl : public NlpSolver {
  public:
   std::string name() const override { return "ipopt"; }
@@ -193,7 +211,12 @@ class IpoptSolverImpl : public NlpSolver {
     nlp->stop_ = o.stop_requested;
     Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> st = app->Statistics(); IsValid(st)) res.iterations = st->IterationCount();
+    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> st = app->Statistics(); IsValid(st)) {
+      res.iterations = st->IterationCount();
+      KktResidual k;
+      st->Infeasibilities(k.dual_infeasibility, k.constraint_violation, k.complementarity, k.overall_error);
+      res.kkt = k;
+    }
     if (nlp->x_.empty()) {
       res.message = "Ipopt failed (application status " + std::to_string(static_cast<int>(rs)) + ")";
       return res;
@@ -214,8 +237,10 @@ class IpoptSolverImpl : public NlpSolver {
       case Ipopt::USER_REQUESTED_STOP: res.status = SolveStatus::Interrupted; break;
       default: res.status = SolveStatus::Error; break;
     }
+    res.termination = return_name(nlp->status_);
     if (res.status != SolveStatus::Optimal)
-      res.message = "Ipopt stopped with solver return " + std::to_string(static_cast<int>(nlp->status_));
+      res.message = "Ipopt stopped with solver return " + std::to_string(static_cast<int>(nlp->status_)) + " (" +
+                    res.termination + ")";
     return res;
   }
 };

@@ -71,6 +71,22 @@ void ineq_cb(unsigned m, double* result, unsigned n, const double* x, double* gr
   pieces_cb(c->ineq, m, result, n, x, grad, c);
 }
 
+const char* result_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
+    default: return "FAILURE";
+  }
+}
+
 class NloptSolverImpl : public NlpSolver {
  public:
   std::string name() const override { return "nlopt"; }
@@ -182,6 +198,7 @@ class NloptSolverImpl : public NlpSolver {
       case nlopt::FORCED_STOP: res.status = SolveStatus::Interrupted; break;
       default: res.status = SolveStatus::Error; break;
     }
+    res.termination = result_name(rc);
     if (res.status != SolveStatus::Optimal)
       res.message = "NLopt SLSQP stopped with code " + std::to_string(static_cast<int>(rc)) +
                     (feasible ? "" : " at an infeasible point") + (what.empty() ? "" : ": " + what);

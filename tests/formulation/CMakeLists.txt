@@ -1,5 +1,5 @@
 # The MILP, the refinement NLP and --method exact against the enumerate
 # oracle (scenarios are loaded through the app's loader: JSON and UxAS).
 spaplan_add_test(test_formulation
-  SOURCES test_milp.cpp test_refine.cpp test_exact.cpp
+  SOURCES test_milp.cpp test_refine.cpp test_refine_certificates.cpp test_exact.cpp
   LIBS spaplan::formulation spaplan_app_lib rapidcheck_catch)

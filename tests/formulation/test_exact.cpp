@@ -89,8 +89,11 @@ TEST_CASE("exact refines its plan when asked") {
   for (const char* backend : {"ipopt", "nlopt"}) {
     auto r = planner.solve(in.problem, with({{"refine", backend}}), {});
     REQUIRE(r.plan);
-    CHECK(r.status == Status::Optimal);
-    CHECK(r.plan->stats["refine"] == backend);
+    // The nominal optimum was proved; the refined plan's is not (faster
+    // flight could beat it): the certificate says which is which.
+    CHECK(r.plan->stats["assignment"]["status"] == "optimal");
+    CHECK(r.status == Status::Feasible);
+    CHECK(r.plan->stats["refine"]["backend"] == backend);
     CHECK(r.plan->stats["energy"].get<double>() < r.plan->stats["energy_nominal"].get<double>());
     CHECK(r.plan->cost <= plain.plan->cost * (1 + 1e-7));
     CHECK(r.plan->lower_bound <= r.plan->cost);

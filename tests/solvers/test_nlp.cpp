@@ -155,6 +155,33 @@ TEST_CASE("ipopt and nlopt solve HS071 and agree") {
   for (int j = 0; j < 4; ++j) CHECK(b.x[j] == Approx(a.x[j]).epsilon(1e-3));
 }
 
+TEST_CASE("the solvers report their termination, and Ipopt its final KKT residual") {
+  Hs071 p;
+  NlpOptions o;
+  o.tolerance = 1e-9;
+  auto a = make_ipopt_solver()->solve(p, o);
+  auto b = make_nlopt_solver()->solve(p, o);
+  REQUIRE(a.ok);
+  REQUIRE(b.ok);
+  CHECK(a.termination == "SUCCESS");
+  REQUIRE(a.kkt);
+  // Ipopt stops when its (scaled) overall error is within tol; the unscaled
+  // figures it reports are of that order on this well-scaled problem.
+  CHECK(a.kkt->overall_error < 1e-7);
+  CHECK(a.kkt->dual_infeasibility <= a.kkt->overall_error);
+  CHECK(a.kkt->constraint_violation <= a.kkt->overall_error);
+  // (max_violation is larger: Ipopt relaxes the bounds by 1e-8 relative.)
+  CHECK(a.max_violation < 1e-7);
+  CHECK_FALSE(b.termination.empty());
+  CHECK_FALSE(b.kkt);
+  // Cut short, Ipopt says so.
+  o.max_iterations = 2;
+  auto c = make_ipopt_solver()->solve(p, o);
+  REQUIRE(c.ok);
+  CHECK(c.termination == "MAXITER_EXCEEDED");
+  CHECK(c.status != SolveStatus::Optimal);
+}
+
 TEST_CASE("ipopt reports local infeasibility") {
   Infeasible p;
   auto r = make_ipopt_solver()->solve(p, {});

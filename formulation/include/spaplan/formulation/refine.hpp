@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct RefineOptions {
   std::optional<double> time_limit;  // seconds
   std::function<bool()> stop_requested;
   std::function<void(const std::string&)> log;
+  // For tests: start every variable pace at lo + f (hi - lo) of its range
+  // instead of the nominal speed (times start at the nominal timing).
+  std::optional<double> start_fraction;
 };
 
 struct RefineResult {
@@ -43,13 +47,28 @@ struct RefineResult {
   // By vehicle, one per objective in flight order: the speed of the leg to
   // it (m/s); NaN for a leg of length 0.
   std::vector<std::vector<double>> leg_speeds;
+  // The same legs' lengths (m), as the verifier measures them.
+  std::vector<std::vector<double>> leg_lengths;
+  // What was minimized (energy, or time objective + w * energy) at the
+  // returned plan and at the nominal one.
+  double objective = 0, objective_nominal = 0;
+  bool converged = false;  // the NLP solver reported success
+  // A lower bound on the NLP's optimum (the LP of its linearization at the
+  // solver's point), and whether it certifies `objective` as the global
+  // optimum for the assignment (converged, gap within 1e-6 relative).
+  std::optional<double> dual_bound;
+  bool global = false;
 };
 
-// Refines an assignment. The plan carries in stats: "refine" (backend),
-// "refine_status", "energy", "energy_nominal", "loiter", "loiter_nominal",
-// "cost_nominal", "leg_speeds" ({vehicle id: [speed or null, ...]}) and,
-// with a weight, "energy_weight". Method, status and bounds are left to the
-// caller; waypoints are added with `pattern`.
+// Refines an assignment. The plan carries in stats: "refine" (an object:
+// backend, minimized, time_cap or energy_weight, status, termination,
+// iterations, max_violation, kkt (Ipopt), objective, objective_nominal,
+// dual_bound, dual_gap, global and global_for or not_certified; see
+// docs/formats.md), "refine_status", "energy", "energy_nominal", "loiter",
+// "loiter_nominal", "cost_nominal", "leg_speeds" ({vehicle id: [speed or
+// null, ...]}), "leg_lengths" ({vehicle id: [m, ...]}) and, with a weight,
+// "energy_weight". Method, status and bounds are left to the caller;
+// waypoints are added with `pattern`.
 RefineResult refine(const schedule::Problem& p, const schedule::Assignment& a, const RefineOptions& o,
                     schedule::LoiterPattern pattern = schedule::LoiterPattern::Hexagon);
 
@@ -69,13 +88,33 @@ struct RefineRequest {
 };
 RefineRequest refine_request(const schedule::SolveOptions& o);
 
-// Refines `plan` in place when the options ask for it (keeping method and
-// status; the proven lower bound, one for nominal speeds, goes to stats
-// "lower_bound_nominal" and lower_bound is capped at the refined cost).
-// Returns a note for the caller
-// when the refinement could not be applied (the plan is then unchanged).
+// Refines `plan` in place when the options ask for it. Its cost, status,
+// optimal and lower_bound then describe the refined plan under variable
+// speeds: lower_bound is a bound on the time objective with every vehicle at
+// its maximum speed (max_speed_bound; -infinity when none), status is
+// `optimal` only when that bound meets the cost, and the assignment stage's
+// figures move to stats "assignment" ("lower_bound_nominal" repeats its
+// bound). Returns a note for the caller when the refinement could not be
+// applied (the plan is then the nominal one, with the same certificate).
 std::string refine_plan(const schedule::Problem& p, schedule::Plan& plan, const schedule::SolveOptions& o,
                         const schedule::Termination& stop);
+
+// A lower bound on the time objective of every plan of the problem under
+// variable speeds (what the verifier accepts: travel at up to max_speed):
+// the tree search on the same problem with every vehicle at its maximum
+// speed (Mission::at_max_speed: the same legs and durations), within `stop`
+// and a node budget.
+struct SpeedBound {
+  double value = -std::numeric_limits<double>::infinity();  // -infinity: none
+  std::string by = "none";  // "nominal" (no vehicle can fly faster), "max_speed_search" or "none"
+  // The search's figures: status, nodes, seconds, lower_bound (the plan
+  // carries them as stats "max_speed_status", ...).
+  nlohmann::json stats = nlohmann::json::object();
+};
+// `nominal_bound`: the assignment stage's proven bound, which is one when no
+// vehicle's max_speed exceeds its speed.
+SpeedBound max_speed_bound(const schedule::Problem& p, double nominal_bound, const schedule::Termination& stop,
+                           long long node_budget = 50000);
 
 }  // namespace spaplan::formulation
 

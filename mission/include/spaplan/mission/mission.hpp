@@ -67,6 +67,12 @@ class Mission {
   double travel_time(int v, Point a, Point b) const { return travel_distance(v, a, b) / s_.vehicles[v].speed; }
   // Seconds for vehicle v at its maximum speed (what the verifier accepts).
   double min_travel_time(int v, Point a, Point b) const { return travel_distance(v, a, b) / s_.vehicles[v].max_speed; }
+  // The same mission with every vehicle travelling at its maximum speed:
+  // the same legs (distances, Dubins radii) and task durations, only
+  // travel_time changes (it then equals min_travel_time). A relaxation of
+  // the variable-speed problem, for lower bounds; its travel paths are not
+  // meant for plans.
+  Mission at_max_speed() const;
   // The polyline actually flown from a to b (a and b included).
   std::vector<Point> travel_path(Point a, Point b) const;
   std::vector<Point> travel_path(int v, Point a, Point b) const;

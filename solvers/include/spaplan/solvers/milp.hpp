@@ -86,6 +86,9 @@ struct MilpResult {
   double bound = -kInf;     // proven lower bound, offset included
   std::vector<double> solution;  // empty: none found
   bool start_accepted = false;   // the initial solution was valid and handed to the solver
+  // LP solvers (Clp) only, at an optimum: each row's dual price, the rate of
+  // change of the optimum with the row's active bound.
+  std::vector<double> row_duals;
   long long nodes = 0;
   double seconds = 0;
 };
@@ -102,5 +105,9 @@ class MilpSolver {
 // becomes the cutoff. Single-threaded, hence deterministic for a given model
 // when no time limit fires.
 std::unique_ptr<MilpSolver> make_cbc_solver();
+
+// COIN-OR Clp, for linear programs (no integer variables: refused with a
+// message): the dual simplex alone. Deterministic.
+std::unique_ptr<MilpSolver> make_clp_solver();
 
 }  // namespace spaplan::solvers

@@ -57,10 +57,22 @@ struct NlpOptions {
   StopRequest stop_requested;
 };
 
+// The solver's own measure of how far its final point is from a KKT point
+// of the problem as posed (Ipopt: unscaled, max norms; "overall_error" is
+// the largest of the three, the quantity `tol` applies to).
+struct KktResidual {
+  double dual_infeasibility = 0;    // of the gradient of the Lagrangian
+  double constraint_violation = 0;
+  double complementarity = 0;
+  double overall_error = 0;
+};
+
 struct NlpResult {
   bool ok = false;  // the solver ran; false: `message` says what failed
   std::string message;
   SolveStatus status = SolveStatus::Error;
+  std::string termination;  // the solver's own stopping reason, e.g. "SUCCESS", "FTOL_REACHED"
+  std::optional<KktResidual> kkt;  // Ipopt only
   double objective = kInf;
   std::vector<double> x;  // the final point (empty when the solver failed outright)
   double max_violation = kInf;  // of the bounds and constraints at x (absolute)
