@@ -86,6 +86,17 @@ int check_legs(const schedule::Problem& p, const schedule::Plan& plan) {
   return legs;
 }
 
+// The problem with every vehicle at its maximum speed (the same legs and
+// durations), solved by the oracle.
+double max_speed_optimum(const testing::Instance& in) {
+  const mission::Mission fast = in.mission->at_max_speed();
+  schedule::Problem q = in.problem;
+  q.mission = &fast;
+  auto r = schedule::EnumeratePlanner().solve(q, {}, {});
+  REQUIRE(r.status == Status::Optimal);
+  return r.plan->cost;
+}
+
 }  // namespace
 
 TEST_CASE("refine under Dubins travel uses the verifier's leg lengths") {
@@ -117,7 +128,9 @@ TEST_CASE("refine under Dubins travel uses the verifier's leg lengths") {
       CHECK(formulation::plan_energy(in.problem, r.plan) == Approx(r.energy).epsilon(1e-9));
     }
   }
-  // Through the planners: exact and milp, refined by either backend.
+  // Through the planners: exact and milp, refined by either backend; no
+  // bound above the max-speed optimum (the same Dubins legs).
+  const double fast = max_speed_optimum(in);
   for (const char* method : {"exact", "milp"}) {
     for (const char* backend : {"ipopt", "nlopt"}) {
       for (const char* weight : {"", "0.000001"}) {
@@ -136,23 +149,13 @@ TEST_CASE("refine under Dubins travel uses the verifier's leg lengths") {
         for (const auto& e : errs) UNSCOPED_INFO(e);
         CHECK(errs.empty());
         CHECK(check_legs(in.problem, *r.plan) > 0);
+        CHECK(r.plan->lower_bound <= fast * (1 + 1e-9));
       }
     }
   }
 }
 
 namespace {
-
-// The problem with every vehicle at its maximum speed (the same legs and
-// durations), solved by the oracle.
-double max_speed_optimum(const testing::Instance& in) {
-  const mission::Mission fast = in.mission->at_max_speed();
-  schedule::Problem q = in.problem;
-  q.mission = &fast;
-  auto r = schedule::EnumeratePlanner().solve(q, {}, {});
-  REQUIRE(r.status == Status::Optimal);
-  return r.plan->cost;
-}
 
 // What a refined plan's certificate must say, whatever the instance.
 void check_certificate(const testing::Instance& in, const schedule::SolveResult& r, double fast_optimum) {
