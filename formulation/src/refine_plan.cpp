@@ -148,6 +148,7 @@ SpeedBound max_speed_bound(const Problem& p, double nominal_bound, const schedul
     case Status::Interrupted:
     case Status::MemoryLimit: b.value = sr.lower_bound; break;
     case Status::Infeasible:  // a plan exists: nothing to trust here
+    case Status::Unknown:
     case Status::Error: b.value = -kInf; break;
   }
   if (!(std::isfinite(b.value) && b.value > 0)) b.value = -kInf;
