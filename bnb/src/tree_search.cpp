@@ -200,6 +200,15 @@ class Engine {
   void mst_units();
   void reach_tables();
   bool can_precede(int b, int a) const;
+  // The set-up's tables take seconds on 16 vehicles x 400 tasks: it polls
+  // the termination too (the flag and the clock, not the node limit).
+  bool setup_halted() {
+    if (!stopped_ && stop_.should_stop(std::numeric_limits<long long>::min())) {
+      stopped_ = true;
+      stop_status_ = stop_.reason();
+    }
+    return stopped_;
+  }
 
   // ---------------------------------------------------------------- state
   void set_i(int& x, int v) {
@@ -478,11 +487,15 @@ bool Engine::compile(std::string& err) {
   }
   atom_tables();
   if (!objectives(err)) return false;
+  if (setup_halted()) return false;
   travel_tables();
+  if (setup_halted()) return false;
   reach_tables();
+  if (setup_halted()) return false;
   if (!o_.first_incumbent_only) predecessor_lists();
+  if (setup_halted()) return false;
   mst_units();
-  return true;
+  return !setup_halted();
 }
 
 void Engine::atom_tables() {
@@ -607,6 +620,7 @@ void Engine::travel_tables() {
   for (int v = 0; v < V_; ++v) total += (veh_objs_[v].size() + 1) * veh_objs_[v].size();
   if (total > kMaxTable) return;  // computed on the fly instead
   for (int v = 0; v < V_; ++v) {
+    if (setup_halted()) return;
     const std::size_t n = veh_objs_[v].size();
     table_[v].resize((n + 1) * n);
     for (std::size_t f = 0; f <= n; ++f) {
@@ -690,6 +704,7 @@ void Engine::predecessor_lists() {
   std::vector<std::vector<std::pair<double, int>>> lists(objs_.size());
   for (int v = 0; v < V_; ++v) {
     const auto& vo = veh_objs_[v];
+    if (setup_halted()) return;
     for (int j : vo) {
       for (std::size_t q = 0; q < vo.size(); ++q) {
         int jp = vo[q];
@@ -732,6 +747,7 @@ void Engine::mst_units() {
   // any vehicle that may fly both, costs at least this.
   unit_w_.assign(U * U, kInf);
   for (std::size_t u = 0; u < U; ++u) {
+    if (setup_halted()) return;
     for (std::size_t w = u + 1; w < U; ++w) {
       double best = kInf;
       for (int a : unit_members_[u])
@@ -1615,8 +1631,9 @@ SearchResult Engine::run() {
   SearchResult res;
   std::string err;
   if (!setup(err)) {
-    res.status = Status::Error;
-    res.message = err;
+    // Stopped while setting up: nothing searched, nothing claimed.
+    res.status = stopped_ ? stop_status_ : Status::Error;
+    res.message = stopped_ ? "the search stopped while it set up its tables, before it found a plan" : err;
     return res;
   }
   const bool ub_given = o_.upper_bound.has_value() && std::isfinite(*o_.upper_bound);

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -54,6 +56,10 @@ class Builder {
   solvers::MilpModel model;
   double horizon = 0;
   double horizon_instance = 0;
+  // Polled while the model grows (16 vehicles and 400 tasks make 2.5
+  // million arcs): true abandons the build by throwing Stopped.
+  std::function<bool()> should_stop;
+  struct Stopped {};
 
   void build(std::optional<double> incumbent_cost) {
     make_choices();
@@ -88,12 +94,11 @@ class Builder {
       if (var != kAlways) x[var] = any_selected(*node, selected) ? 1 : 0;
     for (int c = 0; c < static_cast<int>(choices_.size()); ++c) x[choices_[c].x] = choice_of[choices_[c].atom] == c;
     for (int i = 0; i < A; ++i) x[t_[i]] = selected[i] ? tm.start[i] : t_lo_[i];
-    // Arcs along each route.
-    std::map<std::tuple<int, int, int>, int> arc_of;  // (vehicle, from, to) -> w
-    for (const Arc& arc : arcs_) arc_of[{arc.vehicle, arc.from, arc.to}] = arc.w;
+    // Arcs along each route (found among the arcs leaving `from`: a map of
+    // every arc would cost seconds on millions of them).
     auto set_arc = [&](int v, int from, int to) {
-      auto it = arc_of.find({v, from, to});
-      if (it != arc_of.end()) x[it->second] = 1;
+      for (int k : out_arcs_[v][from == kStart ? 0 : from + 1])
+        if (arcs_[k].to == to) x[arcs_[k].w] = 1;
     };
     for (int v = 0; v < m_.vehicle_count(); ++v) {
       int prev = kStart;
@@ -226,6 +231,11 @@ class Builder {
   };
   std::vector<TimedRef> timed_;
 
+  mutable long long polls_ = 0;
+  void poll() const {
+    if (should_stop && (++polls_ & 4095) == 0 && should_stop()) throw Stopped{};
+  }
+
   static bool any_selected(const spec::Term& t, const std::vector<bool>& sel) {
     if (t.op == Op::Atom) return sel[t.atom];
     return std::any_of(t.kids.begin(), t.kids.end(), [&](const spec::Term& k) { return any_selected(k, sel); });
@@ -267,8 +277,10 @@ class Builder {
       for (int c : choices_of_atom_[a]) {
         const Choice& ch = choices_[c];
         double in = travel(ch.vehicle, m_.vehicle(ch.vehicle).position, ch.entry);
-        for (int d : choices_of_vehicle_[ch.vehicle])
+        for (int d : choices_of_vehicle_[ch.vehicle]) {
+          poll();
           if (choices_[d].atom != a) in = std::max(in, travel(ch.vehicle, choices_[d].exit, ch.entry));
+        }
         worst = std::max(worst, ch.duration + in);
       }
       h += worst;
@@ -288,6 +300,7 @@ class Builder {
   // into the bounds. Besides keeping the model small, this avoids a crash
   // in Clp 1.17's presolve on fixed columns inside such rows.
   void constrain(std::vector<Lin> terms, double lo, double hi, std::string name = {}) {
+    poll();
     std::vector<Lin> kept;
     for (const Lin& t : terms) {
       if (t.var == kAlways) {
@@ -357,6 +370,7 @@ class Builder {
     std::vector<std::vector<Lin>> in_rows(choices_.size()), out_rows(choices_.size());
     const double slack = 1e-9 * std::max(1.0, horizon);
     auto add_arc = [&](int v, int from, int to, double tr) {
+      poll();
       Arc arc;
       arc.vehicle = v;
       arc.from = from;
@@ -643,8 +657,31 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
       inc_timing.reset();
     }
   }
+  // One deadline for building the model and for Cbc.
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(s.time_limit.value_or(0.0)));
+  bool interrupted = false;
+  auto reason = [&](Status st) { return st == Status::Interrupted && s.stop_reason ? s.stop_reason() : st; };
+  auto should_stop = [&] {
+    if (s.stop_requested && s.stop_requested()) interrupted = true;
+    return interrupted || (s.time_limit && Clock::now() >= deadline);
+  };
   Builder b(p);
-  b.build(inc_timing ? std::optional<double>(inc_timing->cost) : std::nullopt);
+  b.should_stop = should_stop;
+  try {
+    b.build(inc_timing ? std::optional<double>(inc_timing->cost) : std::nullopt);
+  } catch (const Builder::Stopped&) {
+    // Nothing is claimed from a model that was not finished.
+    out.status = interrupted ? reason(Status::Interrupted) : Status::TimeLimit;
+    out.message = fmt::format("milp: stopped ({}) while the model was built ({} variables, {} rows so far)",
+                              schedule::to_string(out.status), b.model.variable_count(), b.model.row_count());
+    out.stats["milp_status"] = "not_built";
+    out.stats["build_seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
+    return out;
+  }
+  out.stats["build_seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
   out.stats["variables"] = b.model.variable_count();
   out.stats["binaries"] = b.binaries();
   out.stats["rows"] = b.model.row_count();
@@ -661,16 +698,27 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   }
 
   solvers::MilpOptions mo;
-  mo.time_limit = s.time_limit;
+  if (s.time_limit) mo.time_limit = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
   mo.node_limit = s.node_limit;
   mo.log = s.log;
   mo.stop_requested = s.stop_requested;
   solvers::MilpResult r = solvers::make_cbc_solver()->solve(b.model, mo);
+  // What became of the start, from Cbc's own state (docs/algorithms.md).
+  out.stats["start_valid"] = r.start_valid;
   out.stats["start_accepted"] = r.start_accepted;
+  if (r.start_accepted) out.stats["cbc_start_objective"] = r.cbc_start_objective;
+  out.stats["start_outcome"] = !s.incumbent      ? "none"
+                               : !r.start_valid    ? "invalid"
+                               : !r.start_accepted ? (r.status == solvers::SolveStatus::TimeLimit ||
+                                                              r.status == solvers::SolveStatus::Interrupted
+                                                          ? "not_handed_over"
+                                                          : "rejected_by_cbc")
+                               : r.start_improved  ? "improved"
+                                                   : "kept";
   out.stats["nodes"] = r.nodes;
   out.stats["milp_seconds"] = r.seconds;
   out.stats["milp_status"] = solvers::to_string(r.status);
-  out.status = status_of(r.status);
+  out.status = reason(status_of(r.status));
   if (!r.ok || r.status == solvers::SolveStatus::Error) {
     out.status = Status::Error;
     out.message = "milp: " + r.message;
@@ -684,7 +732,7 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   out.stats["milp_objective"] = r.objective;
   out.stats["milp_bound"] = r.bound;
   if (r.solution.empty()) {
-    out.message = fmt::format("milp: stopped ({}) before any solution was found", solvers::to_string(r.status));
+    out.message = fmt::format("milp: stopped ({}) before any solution was found", schedule::to_string(out.status));
     return out;
   }
   out.objective = r.objective;

@@ -102,11 +102,18 @@ Incumbent tree_incumbent(const schedule::Problem& p, bool first_only, const sche
   return inc;
 }
 
+// The tree search's proven bound (its root bound for a first incumbent), 0
+// when it proved nothing.
+double inc_bound(const Incumbent& inc) {
+  return inc.best && inc.status != Status::Error ? inc.lower_bound : 0.0;
+}
+
 MilpSettings milp_settings(const schedule::SolveOptions& o, const schedule::Termination& stop, bool refining) {
   MilpSettings ms;
   ms.time_limit = milp_time(stop, refining);
   ms.node_limit = stop.nodes_allowed();
   ms.stop_requested = poll(stop);
+  ms.stop_reason = [&stop] { return stop.reason(); };
   ms.log = o.log;
   return ms;
 }
@@ -142,7 +149,7 @@ SolveResult MilpPlanner::solve(const schedule::Problem& p, const schedule::Solve
       plan.stats = mo.stats;
       merge(plan.stats, inc.stats);
       const Status st = mo.status == Status::Error ? Status::Feasible : mo.status;
-      return finish(p, o, stop, std::move(plan), st, mo.lower_bound, "none", mo.message);
+      return finish(p, o, stop, std::move(plan), st, std::max(mo.lower_bound, inc_bound(inc)), "none", mo.message);
     }
     return r;
   }
@@ -151,7 +158,8 @@ SolveResult MilpPlanner::solve(const schedule::Problem& p, const schedule::Solve
   plan.stats = mo.stats;
   merge(plan.stats, inc.stats);
   const bool proved = mo.status == Status::Optimal;
-  return finish(p, o, stop, std::move(plan), mo.status, mo.lower_bound, proved ? "milp" : "none", mo.message);
+  const double lb = proved ? mo.lower_bound : std::max(mo.lower_bound, inc_bound(inc));
+  return finish(p, o, stop, std::move(plan), mo.status, lb, proved ? "milp" : "none", mo.message);
 }
 
 SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
@@ -174,9 +182,15 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     return s == Status::TimeLimit || s == Status::Interrupted || s == Status::MemoryLimit;
   };
 
-  // Stage 1: the tree search within its node budget.
-  const schedule::Termination budget = stop | schedule::Termination::node_limit(std::max(0LL, nodes));
+  // Stage 1: the tree search within its node budget and, with a time limit,
+  // kBnbShare of it, so that the MILP gets its turn on large instances.
+  schedule::Termination budget = stop | schedule::Termination::node_limit(std::max(0LL, nodes));
+  // (Under assignment semantics the tree search is the only stage.)
+  if (auto left = stop.time_left(); left && completion)
+    budget = budget | schedule::Termination::time_limit(stop.elapsed() + *left * kBnbShare);
   Incumbent inc = tree_incumbent(p, false, budget);
+  // Its own share spent is not the caller's limit: the stages go on.
+  if (inc.status == Status::TimeLimit && !stop.should_stop(-1)) inc.status = Status::NodeLimit;
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
   if (inc.status == Status::Infeasible && !inc.best) {

@@ -1,6 +1,7 @@
 // The Cbc backend: the model goes in through OsiClp and CbcModel's branch
 // and cut runs with a fixed set of cut generators and light heuristics.
 #include <CbcEventHandler.hpp>
+#include <ClpEventHandler.hpp>
 #include <CbcModel.hpp>
 #include <CbcHeuristic.hpp>
 #include <CbcHeuristicDiveCoefficient.hpp>
@@ -53,14 +54,27 @@ class SinkHandler : public CoinMessageHandler {
   LogSink sink_;
 };
 
-// Stops the search at the next node when the caller's flag is set or the
-// wall-clock deadline has passed (Cbc's own -sec covers the tree search; this
-// also covers the time between nodes of a long root processing).
+// One deadline and one stop flag for everything Cbc and Clp do: Cbc's
+// events stop its search between nodes and cut passes, and Clp's events stop
+// a long LP (the root's initialSolve took 20 s on a 30 000-row model)
+// between two simplex iterations.
 struct StopState {
   StopRequest stop_requested;
   std::optional<Clock::time_point> deadline;
   bool interrupted = false;
   bool timed_out = false;
+  // An LP was cut short: Cbc may have read the aborted LP as infeasible and
+  // pruned, so neither its final bound nor its status are evidence. The
+  // bound recorded at the last Cbc event before that is.
+  bool lp_aborted = false;
+  double bound_before_abort = -kInf;  // Cbc's internal objective (no offset)
+
+  bool fired() {
+    if (interrupted || timed_out) return true;
+    if (deadline && Clock::now() >= *deadline) timed_out = true;
+    else if (stop_requested && stop_requested()) interrupted = true;
+    return interrupted || timed_out;
+  }
 };
 
 class StopHandler : public CbcEventHandler {
@@ -68,9 +82,11 @@ class StopHandler : public CbcEventHandler {
   explicit StopHandler(StopState* state) : state_(state) {}
   CbcEventHandler* clone() const override { return new StopHandler(*this); }
   CbcAction event(CbcEvent which) override {
-    if (!state_->interrupted && state_->stop_requested && state_->stop_requested()) state_->interrupted = true;
-    if (!state_->timed_out && state_->deadline && Clock::now() >= *state_->deadline) state_->timed_out = true;
-    if (!state_->interrupted && !state_->timed_out) return noAction;
+    if (!state_->fired()) {
+      // Between nodes and cut passes the tree is consistent: this bound holds.
+      if (model_ && !state_->lp_aborted) state_->bound_before_abort = model_->getBestPossibleObjValue();
+      return noAction;
+    }
     // Every event checks, and the model is told as well: Cbc honours the
     // `stop` action only at some events, and once the tree search runs an
     // action returned elsewhere can be lost (a Ctrl-C was seen to be ignored
@@ -87,12 +103,107 @@ class StopHandler : public CbcEventHandler {
   StopState* state_;  // shared by the clones Cbc makes
 };
 
+// Stops Clp's simplex between iterations once the deadline has passed or
+// the caller asks (Clp then reports status 5, "stopped by event").
+class LpStopHandler : public ClpEventHandler {
+ public:
+  explicit LpStopHandler(StopState* state) : state_(state) {}
+  ClpEventHandler* clone() const override { return new LpStopHandler(*this); }
+  int event(Event which) override {
+    if (which != endOfIteration) return -1;
+    if (!state_->fired()) return -1;
+    state_->lp_aborted = true;
+    return 0;
+  }
+
+ private:
+  StopState* state_;
+};
+
 double to_osi(double v, double inf) {
   if (v == kInf) return inf;
   if (v == -kInf) return -inf;
   return v;
 }
 
+
+// The model as Clp's row-ordered matrix, built in one piece (appending
+// 30 000 rows one by one reallocates the matrix every time: 10 s).
+std::unique_ptr<OsiClpSolverInterface> load(const MilpModel& model) {
+  auto osi = std::make_unique<OsiClpSolverInterface>();
+  const double inf = osi->getInfinity();
+  const int n = model.variable_count();
+  const int m = model.row_count();
+  std::vector<CoinBigIndex> start(static_cast<std::size_t>(m) + 1, 0);
+  std::vector<int> length(static_cast<std::size_t>(m));
+  std::vector<int> index;
+  std::vector<double> value;
+  std::vector<double> row_lo(static_cast<std::size_t>(m)), row_hi(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    const Row& r = model.rows()[static_cast<std::size_t>(i)];
+    for (const Term& t : r.terms) {
+      index.push_back(t.var);
+      value.push_back(t.coef);
+    }
+    length[static_cast<std::size_t>(i)] = static_cast<int>(r.terms.size());
+    start[static_cast<std::size_t>(i) + 1] = static_cast<CoinBigIndex>(index.size());
+    row_lo[static_cast<std::size_t>(i)] = to_osi(r.lower, inf);
+    row_hi[static_cast<std::size_t>(i)] = to_osi(r.upper, inf);
+  }
+  CoinPackedMatrix matrix(false, n, m, static_cast<CoinBigIndex>(index.size()), value.data(), index.data(),
+                          start.data(), length.data());
+  const auto& vars = model.variables();
+  std::vector<double> col_lo(static_cast<std::size_t>(n)), col_hi(static_cast<std::size_t>(n)),
+      cost(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    col_lo[static_cast<std::size_t>(j)] = to_osi(vars[j].lower, inf);
+    col_hi[static_cast<std::size_t>(j)] = to_osi(vars[j].upper, inf);
+    cost[static_cast<std::size_t>(j)] = vars[j].cost;
+  }
+  osi->loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
+  for (int j = 0; j < n; ++j)
+    if (vars[j].integer) osi->setInteger(j);
+  return osi;
+}
+
+// Cuts and heuristics chosen by hand. Cbc's standalone driver would pick
+// stronger defaults, but its sub-MIP heuristics (feasibility pump, MIP-start
+// "reduced search") trip assertions and crashes of Cbc 2.10 on small models
+// that presolve nearly empties. Cbc copies what it is given.
+void add_cuts_and_heuristics(CbcModel& cbc) {
+  CglProbing probing;
+  probing.setUsingObjective(1);
+  probing.setMaxPass(1);
+  probing.setMaxPassRoot(5);
+  probing.setMaxProbe(10);
+  probing.setMaxProbeRoot(50);
+  probing.setMaxLook(10);
+  probing.setMaxLookRoot(50);
+  probing.setMaxElements(200);
+  probing.setRowCuts(3);
+  CglGomory gomory;
+  gomory.setLimit(300);
+  CglKnapsackCover knapsack;
+  CglClique clique;
+  clique.setStarCliqueReport(false);
+  clique.setRowCliqueReport(false);
+  CglMixedIntegerRounding2 mir;
+  CglFlowCover flow;
+  CglTwomir twomir;
+  cbc.addCutGenerator(&probing, -1, "Probing");
+  cbc.addCutGenerator(&gomory, -1, "Gomory");
+  cbc.addCutGenerator(&knapsack, -1, "Knapsack");
+  cbc.addCutGenerator(&clique, -1, "Clique");
+  cbc.addCutGenerator(&mir, -1, "MixedIntegerRounding2");
+  cbc.addCutGenerator(&flow, -1, "FlowCover");
+  cbc.addCutGenerator(&twomir, -1, "TwoMirCuts");
+  CbcRounding rounding(cbc);
+  cbc.addHeuristic(&rounding);
+  CbcHeuristicDiveCoefficient dive(cbc);
+  cbc.addHeuristic(&dive);
+}
+
+bool finite_bound(double b) { return std::isfinite(b) && std::abs(b) < 1e30; }
 
 class CbcSolverImpl : public MilpSolver {
  public:
@@ -101,86 +212,37 @@ class CbcSolverImpl : public MilpSolver {
   MilpResult solve(const MilpModel& model, const MilpOptions& o) override {
     const auto t0 = Clock::now();
     MilpResult res;
-    const int n = model.variable_count();
-    const auto& vars = model.variables();
+    std::vector<double> start = checked_start(model, o);
+    res.start_valid = !start.empty();
+    auto done = [&](MilpResult r) { return finish(model, o, start, std::move(r), t0); };
 
-    // A valid start is the fallback answer whatever Cbc does with it.
-    std::vector<double> start;
-    if (model.initial_solution()) {
-      const auto& x = *model.initial_solution();
-      const double viol = model.max_violation(x);
-      if (viol <= 1e-6) {
-        start = x;
-        // Integers exactly integral, so Cbc's check cannot reject rounding noise.
-        for (int j = 0; j < n; ++j)
-          if (vars[j].integer) start[j] = std::round(start[j]);
-      } else if (o.log) {
-        o.log("spaplan: the initial solution is ignored: " + model.describe_violation(x, 1e-6));
-      }
-    }
-    bool optimal_by_cutoff = false;
-    auto finish = [&](MilpResult r) {
-      r.start_accepted = !start.empty();
-      if (!start.empty()) {
-        const double start_obj = model.objective_value(start);
-        if (r.solution.empty() || start_obj < r.objective - 1e-9 * std::max(1.0, std::abs(start_obj))) {
-          r.solution = start;
-          r.objective = start_obj;
-          if (r.status == SolveStatus::Error || r.status == SolveStatus::Infeasible) r.status = SolveStatus::Feasible;
-        }
-      }
-      if (optimal_by_cutoff && !r.solution.empty()) {
-        r.status = SolveStatus::Optimal;
-        r.bound = r.objective;
-      }
-      if (!r.solution.empty() && r.bound > r.objective) r.bound = r.objective;
-      // A bound that meets the objective within the gap proves it, whatever
-      // the stopping reason.
-      if (!r.solution.empty() && r.status != SolveStatus::Optimal &&
-          r.bound >= r.objective - std::max(o.absolute_gap, o.relative_gap * std::abs(r.objective)))
-        r.status = SolveStatus::Optimal;
-      r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      return r;
-    };
-
-    if (o.time_limit && *o.time_limit <= 0) {
-      res.ok = true;
-      res.status = SolveStatus::TimeLimit;
-      res.message = "no time left for the MILP";
-      return finish(res);
-    }
+    StopState stop;
+    stop.stop_requested = o.stop_requested;
+    if (o.time_limit)
+      stop.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*o.time_limit));
+    if ((o.time_limit && *o.time_limit <= 0) || stop.fired()) return done(stopped(stop, "before Cbc started"));
 
     try {
-      OsiClpSolverInterface osi;
-      const double inf = osi.getInfinity();
-      CoinPackedMatrix matrix(false, 0, 0);  // row-ordered
-      matrix.setDimensions(0, n);
-      std::vector<double> row_lo, row_hi;
-      for (const Row& r : model.rows()) {
-        CoinPackedVector v;
-        for (const Term& t : r.terms) v.insert(t.var, t.coef);
-        matrix.appendRow(v);
-        row_lo.push_back(to_osi(r.lower, inf));
-        row_hi.push_back(to_osi(r.upper, inf));
-      }
-      std::vector<double> col_lo(n), col_hi(n), cost(n);
-      for (int j = 0; j < n; ++j) {
-        col_lo[j] = to_osi(vars[j].lower, inf);
-        col_hi[j] = to_osi(vars[j].upper, inf);
-        cost[j] = vars[j].cost;
-      }
-      osi.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
-      for (int j = 0; j < n; ++j)
-        if (vars[j].integer) osi.setInteger(j);
       // Clp's per-LP lines are too many even for --verbose: its own handler
       // stays silent, Cbc's goes to the sink.
       SinkHandler lp_handler(o.log);
       lp_handler.setLogLevel(0);
-      osi.passInMessageHandler(&lp_handler);
       SinkHandler handler(o.log);
       handler.setLogLevel(o.log ? 1 : 0);
-
-      CbcModel cbc(osi);
+      LpStopHandler lp_events(&stop);
+      OsiSolverInterface* solver = nullptr;
+      {
+        std::unique_ptr<OsiClpSolverInterface> osi = load(model);
+        osi->passInMessageHandler(&lp_handler);
+        osi->getModelPtr()->passInEventHandler(&lp_events);
+        solver = osi.release();
+      }
+      if (stop.fired()) {
+        delete solver;
+        return done(stopped(stop, "while the model was loaded into Cbc"));
+      }
+      CbcModel cbc;
+      cbc.assignSolver(solver, true);  // no copy of a large model
       cbc.passInMessageHandler(&handler);
       cbc.solver()->passInMessageHandler(&lp_handler);
       cbc.setLogLevel(o.log ? 1 : 0);
@@ -195,108 +257,153 @@ class CbcSolverImpl : public MilpSolver {
         cbc.setMaximumSeconds(
             std::max(0.01, 0.85 * (*o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count())));
       if (o.node_limit) cbc.setMaximumNodes(static_cast<int>(std::clamp<long long>(*o.node_limit, 0, 2000000000)));
-      // The start as a cutoff: Cbc looks only for strictly better solutions,
-      // and `finish` falls back on the start when it finds none.
-      if (!start.empty()) {
-        const double u = model.objective_value(start) - model.objective_offset();
-        cbc.setCutoff(u + std::max(o.absolute_gap, o.relative_gap * std::abs(u)));
-      }
-      // Cuts and heuristics chosen by hand. Cbc's standalone driver would
-      // pick stronger defaults, but its sub-MIP heuristics (feasibility pump,
-      // MIP-start "reduced search") trip assertions and crashes of Cbc 2.10
-      // on small models that presolve nearly empties.
-      CglProbing probing;
-      probing.setUsingObjective(1);
-      probing.setMaxPass(1);
-      probing.setMaxPassRoot(5);
-      probing.setMaxProbe(10);
-      probing.setMaxProbeRoot(50);
-      probing.setMaxLook(10);
-      probing.setMaxLookRoot(50);
-      probing.setMaxElements(200);
-      probing.setRowCuts(3);
-      CglGomory gomory;
-      gomory.setLimit(300);
-      CglKnapsackCover knapsack;
-      CglClique clique;
-      clique.setStarCliqueReport(false);
-      clique.setRowCliqueReport(false);
-      CglMixedIntegerRounding2 mir;
-      CglFlowCover flow;
-      CglTwomir twomir;
-      cbc.addCutGenerator(&probing, -1, "Probing");
-      cbc.addCutGenerator(&gomory, -1, "Gomory");
-      cbc.addCutGenerator(&knapsack, -1, "Knapsack");
-      cbc.addCutGenerator(&clique, -1, "Clique");
-      cbc.addCutGenerator(&mir, -1, "MixedIntegerRounding2");
-      cbc.addCutGenerator(&flow, -1, "FlowCover");
-      cbc.addCutGenerator(&twomir, -1, "TwoMirCuts");
-      CbcRounding rounding(cbc);
-      cbc.addHeuristic(&rounding);
-      CbcHeuristicDiveCoefficient dive(cbc);
-      cbc.addHeuristic(&dive);
-      StopState stop;
-      stop.stop_requested = o.stop_requested;
-      if (o.time_limit) stop.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*o.time_limit));
+      add_cuts_and_heuristics(cbc);
       StopHandler events(&stop);
       cbc.passInEventHandler(&events);
+      if (!start.empty()) hand_over(cbc, model, start, res);
 
       cbc.initialSolve();
+      if (stop.lp_aborted || stop.fired()) {
+        MilpResult r = stopped(stop, "in the LP relaxation at the root");
+        r.start_accepted = res.start_accepted;
+        r.cbc_start_objective = res.cbc_start_objective;
+        return done(r);
+      }
       if (cbc.solver()->isProvenPrimalInfeasible()) {
         res.ok = true;
         res.status = start.empty() ? SolveStatus::Infeasible : SolveStatus::Error;
         res.bound = kInf;
         res.message = start.empty() ? "the MILP is infeasible (its LP relaxation is)"
                                     : "the LP relaxation is infeasible although a start was given";
-        return finish(res);
+        return done(res);
       }
+      // The root LP's value bounds the optimum until Cbc's search says more.
+      if (cbc.solver()->isProvenOptimal()) stop.bound_before_abort = cbc.solver()->getObjValue();
       cbc.branchAndBound();
-
-      res.ok = true;
-      res.nodes = cbc.getNodeCount();
-      const double* best = cbc.getSolutionCount() > 0 ? cbc.bestSolution() : nullptr;
-      if (best) {
-        res.solution.assign(best, best + n);
-        res.objective = model.objective_value(res.solution);
-        const double viol = model.max_violation(res.solution);
-        if (viol > 1e-6 && o.log) o.log("spaplan: Cbc's solution violates " + model.describe_violation(res.solution, 1e-6));
-      }
-      const double bound = cbc.getBestPossibleObjValue();
-      if (cbc.isProvenOptimal() && !res.solution.empty()) {
-        res.status = SolveStatus::Optimal;
-        res.bound = res.objective;
-        // Within the gap the bound Cbc reports may be below the objective.
-        if (std::isfinite(bound) && std::abs(bound) < 1e30) res.bound = std::min(res.objective, bound + model.objective_offset());
-      } else if (cbc.isProvenInfeasible() && start.empty() && res.solution.empty()) {
-        res.status = SolveStatus::Infeasible;
-        res.bound = kInf;
-        res.message = "the MILP is infeasible";
-      } else if (cbc.isProvenInfeasible()) {
-        // With the start as the cutoff, "infeasible" means the search proved
-        // that nothing beats the start by more than the cutoff increment.
-        optimal_by_cutoff = true;
-      } else {
-        if (std::isfinite(bound) && std::abs(bound) < 1e30) res.bound = bound + model.objective_offset();
-        if (stop.interrupted) {
-          res.status = SolveStatus::Interrupted;
-        } else if (stop.timed_out || cbc.isSecondsLimitReached() || cbc.secondaryStatus() == 4) {
-          res.status = SolveStatus::TimeLimit;
-        } else if (cbc.isNodeLimitReached() || cbc.secondaryStatus() == 3) {
-          res.status = SolveStatus::NodeLimit;
-        } else if (!res.solution.empty()) {
-          res.status = SolveStatus::Feasible;
-        } else {
-          res.status = SolveStatus::Error;
-          res.message = "Cbc stopped without a solution (status " + std::to_string(cbc.status()) + ", secondary " +
-                        std::to_string(cbc.secondaryStatus()) + ")";
-        }
-      }
+      read_outcome(cbc, model, o, stop, start, res);
     } catch (const CoinError& e) {
       res.ok = false;
       res.status = SolveStatus::Error;
       res.message = "Cbc failed: " + e.message() + " (in " + e.className() + "::" + e.methodName() + ")";
     }
-    return finish(res);
+    return done(res);
+  }
+
+ private:
+  // The start if it satisfies the model (integers made exactly integral, so
+  // that Cbc's own check cannot reject rounding noise); empty otherwise.
+  static std::vector<double> checked_start(const MilpModel& model, const MilpOptions& o) {
+    if (!model.initial_solution()) return {};
+    std::vector<double> x = *model.initial_solution();
+    if (model.max_violation(x) > 1e-6) {
+      if (o.log) o.log("spaplan: the initial solution is ignored: " + model.describe_violation(x, 1e-6));
+      return {};
+    }
+    for (int j = 0; j < model.variable_count(); ++j)
+      if (model.variables()[j].integer) x[j] = std::round(x[j]);
+    return x;
+  }
+
+  // The start becomes Cbc's incumbent (as Cbc's own driver does with a MIP
+  // start): its solution, its objective, one solution counted; Cbc then
+  // cuts off everything not better by the cutoff increment. What Cbc holds
+  // afterwards is read back from Cbc, not assumed.
+  static void hand_over(CbcModel& cbc, const MilpModel& model, const std::vector<double>& start, MilpResult& res) {
+    const double u = model.objective_value(start) - model.objective_offset();
+    cbc.setBestSolution(start.data(), model.variable_count(), u, false);
+    cbc.setSolutionCount(1);
+    const double held = cbc.getMinimizationObjValue();
+    const bool same = cbc.bestSolution() != nullptr && std::abs(held - u) <= 1e-9 * std::max(1.0, std::abs(u));
+    res.cbc_start_objective = finite_bound(held) ? held + model.objective_offset() : kInf;
+    res.start_accepted = same;
+  }
+
+  // Stopped before Cbc's search could say anything: nothing is claimed.
+  static MilpResult stopped(const StopState& stop, const std::string& where) {
+    MilpResult r;
+    r.ok = true;
+    r.status = stop.interrupted ? SolveStatus::Interrupted : SolveStatus::TimeLimit;
+    r.message = std::string(stop.interrupted ? "interrupted " : "the time limit was reached ") + where;
+    return r;
+  }
+
+  static void read_outcome(CbcModel& cbc, const MilpModel& model, const MilpOptions& o, const StopState& stop,
+                           const std::vector<double>& start, MilpResult& res) {
+    const int n = model.variable_count();
+    res.ok = true;
+    res.nodes = cbc.getNodeCount();
+    if (const double* best = cbc.bestSolution()) {
+      std::vector<double> x(best, best + n);
+      const double viol = model.max_violation(x);
+      if (viol > 1e-6 && o.log) o.log("spaplan: Cbc's solution violates " + model.describe_violation(x, 1e-6));
+      // After a stopped LP Cbc's last check of its incumbent may have run
+      // into it: only a solution that satisfies the model is kept then.
+      if (viol <= 1e-6 || !stop.lp_aborted) {
+        res.solution = std::move(x);
+        res.objective = model.objective_value(res.solution);
+      }
+    }
+    const double offset = model.objective_offset();
+    if (stop.lp_aborted) {
+      // Cbc's status and bound may rest on a stopped LP read as infeasible.
+      res.status = stop.interrupted ? SolveStatus::Interrupted : SolveStatus::TimeLimit;
+      if (finite_bound(stop.bound_before_abort)) res.bound = stop.bound_before_abort + offset;
+      return;
+    }
+    const double bound = cbc.getBestPossibleObjValue();
+    if (cbc.isProvenOptimal() && !res.solution.empty()) {
+      res.status = SolveStatus::Optimal;
+      res.bound = res.objective;
+      // Within the gap the bound Cbc reports may be below the objective.
+      if (finite_bound(bound)) res.bound = std::min(res.objective, bound + offset);
+    } else if (cbc.isProvenInfeasible() && start.empty() && res.solution.empty()) {
+      res.status = SolveStatus::Infeasible;
+      res.bound = kInf;
+      res.message = "the MILP is infeasible";
+    } else if (cbc.isProvenInfeasible()) {
+      // Cbc dropped the start but searched below its cutoff (the start's
+      // objective less the increment) and found nothing: the start is optimal.
+      res.status = SolveStatus::Optimal;
+      res.bound = model.objective_value(start);
+    } else {
+      if (finite_bound(bound)) res.bound = bound + offset;
+      if (stop.interrupted) {
+        res.status = SolveStatus::Interrupted;
+      } else if (stop.timed_out || cbc.isSecondsLimitReached() || cbc.secondaryStatus() == 4) {
+        res.status = SolveStatus::TimeLimit;
+      } else if (cbc.isNodeLimitReached() || cbc.secondaryStatus() == 3) {
+        res.status = SolveStatus::NodeLimit;
+      } else if (!res.solution.empty()) {
+        res.status = SolveStatus::Feasible;
+      } else {
+        res.status = SolveStatus::Error;
+        res.message = "Cbc stopped without a solution (status " + std::to_string(cbc.status()) + ", secondary " +
+                      std::to_string(cbc.secondaryStatus()) + ")";
+      }
+    }
+  }
+
+  // A valid start is the fallback answer whatever Cbc did with it; a bound
+  // that meets the objective within the gap proves it.
+  static MilpResult finish(const MilpModel& model, const MilpOptions& o, const std::vector<double>& start, MilpResult r,
+                           Clock::time_point t0) {
+    r.start_valid = !start.empty();
+    if (!start.empty()) {
+      const double start_obj = model.objective_value(start);
+      const double tol = 1e-9 * std::max(1.0, std::abs(start_obj));
+      r.start_improved = !r.solution.empty() && r.objective < start_obj - tol;
+      if (r.solution.empty() || start_obj < r.objective - tol) {
+        r.solution = start;
+        r.objective = start_obj;
+        if (r.status == SolveStatus::Error || r.status == SolveStatus::Infeasible) r.status = SolveStatus::Feasible;
+      }
+    }
+    if (!r.solution.empty() && r.bound > r.objective) r.bound = r.objective;
+    if (!r.solution.empty() && r.status != SolveStatus::Optimal &&
+        r.bound >= r.objective - std::max(o.absolute_gap, o.relative_gap * std::abs(r.objective)))
+      r.status = SolveStatus::Optimal;
+    r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return r;
   }
 };
 

@@ -21,7 +21,9 @@ struct MilpSettings {
   std::optional<schedule::Assignment> incumbent;
   std::optional<double> time_limit;  // seconds
   std::optional<long long> node_limit;
-  std::function<bool()> stop_requested;          // e.g. SIGINT
+  std::function<bool()> stop_requested;          // e.g. SIGINT (may include the caller's clock)
+  // Why stop_requested fired (e.g. Termination::reason); null: Interrupted.
+  std::function<schedule::Status()> stop_reason;
   std::function<void(const std::string&)> log;   // Cbc's log; null: quiet
 };
 

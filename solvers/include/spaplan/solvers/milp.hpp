@@ -85,7 +85,16 @@ struct MilpResult {
   double objective = kInf;  // of `solution`, offset included
   double bound = -kInf;     // proven lower bound, offset included
   std::vector<double> solution;  // empty: none found
-  bool start_accepted = false;   // the initial solution was valid and handed to the solver
+  // The initial solution (docs/algorithms.md, "The Cbc driver"):
+  //   start_valid     it satisfies the model (our own check, within 1e-6);
+  //   start_accepted  Cbc holds it as its incumbent: its best objective after
+  //                   the hand-over, read back from Cbc, is the start's;
+  //   start_improved  the solution returned is strictly better than the start
+  //                   (false: the start itself came back, or an equal one).
+  bool start_valid = false;
+  bool start_accepted = false;
+  bool start_improved = false;
+  double cbc_start_objective = kInf;  // Cbc's incumbent objective after the hand-over (offset included)
   long long nodes = 0;
   double seconds = 0;
 };
@@ -98,9 +107,11 @@ class MilpSolver {
 };
 
 // COIN-OR Cbc: branch and cut with probing, Gomory, knapsack, clique, MIR,
-// flow-cover and two-step MIR cuts, rounding and diving heuristics; a start
-// becomes the cutoff. Single-threaded, hence deterministic for a given model
-// when no time limit fires.
+// flow-cover and two-step MIR cuts, rounding and diving heuristics; a valid
+// start becomes Cbc's incumbent (and so its cutoff). The time limit and the
+// stop request are polled between Cbc's nodes and cut passes and between
+// Clp's simplex iterations. Single-threaded, hence deterministic for a given
+// model when no time limit fires.
 std::unique_ptr<MilpSolver> make_cbc_solver();
 
 }  // namespace spaplan::solvers
