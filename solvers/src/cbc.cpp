@@ -348,6 +348,7 @@ class CbcSolverImpl : public MilpSolver {
       // Cbc's status and bound may rest on a stopped LP read as infeasible.
       res.status = stop.interrupted ? SolveStatus::Interrupted : SolveStatus::TimeLimit;
       if (finite_bound(stop.bound_before_abort)) res.bound = stop.bound_before_abort + offset;
+      res.message = "an LP was stopped midway; the bound is Cbc's from before that";
       return;
     }
     const double bound = cbc.getBestPossibleObjValue();

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <random>
+#include <tuple>
+#include <utility>
 
 #include "spaplan/solvers/milp.hpp"
 
@@ -54,6 +56,22 @@ Knapsack random_knapsack(unsigned seed, int n) {
     total += k.weight.back();
   }
   k.capacity = std::floor(total / 2);
+  return k;
+}
+
+// Strongly correlated values (value = weight + 10): the LP bound is weak
+// and branch and bound needs many nodes.
+Knapsack correlated_knapsack(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> d(20, 100);
+  Knapsack k;
+  double total = 0;
+  for (int i = 0; i < n; ++i) {
+    k.weight.push_back(d(rng));
+    k.value.push_back(k.weight.back() + 10);
+    total += k.weight.back();
+  }
+  k.capacity = std::floor(total / 2) + 0.5;
   return k;
 }
 
@@ -256,4 +274,114 @@ TEST_CASE("the model reports its violations") {
   CHECK(m.max_violation(std::vector<double>{1, 2}) == 0);
   CHECK(m.max_violation(std::vector<double>{0.5, 0}) == Approx(0.5));
   CHECK(m.describe_violation(std::vector<double>{1, 4}, 1e-9).find("cap") != std::string::npos);
+}
+
+TEST_CASE("cbc holds a valid start as its incumbent, read back from cbc") {
+  // Regression (issue 10, item 5): the start used to be only a cutoff, Cbc
+  // logged "best objective 1e+50" and start_accepted meant our own check.
+  Knapsack k{{15, 10, 9, 5}, {1, 5, 3, 4}, 8};
+  MilpModel m = knapsack_model(k);
+  m.set_objective_offset(100);
+  m.set_initial_solution({1, 1, 0, 0});  // value 25; the optimum is 29
+  std::vector<std::string> lines;
+  MilpOptions o;
+  o.log = [&](const std::string& l) { lines.push_back(l); };
+  auto r = make_cbc_solver()->solve(m, o);
+  REQUIRE(r.ok);
+  CHECK(r.start_valid);
+  CHECK(r.start_accepted);
+  CHECK(r.cbc_start_objective == Approx(100 - 25));
+  CHECK(r.start_improved);
+  CHECK(r.status == SolveStatus::Optimal);
+  CHECK(r.objective == Approx(100 - 29));
+  for (const std::string& l : lines) {
+    INFO(l);
+    CHECK(l.find("1e+50") == std::string::npos);
+  }
+}
+
+TEST_CASE("cbc keeps a start it cannot beat and says it was not improved") {
+  for (unsigned seed : {1u, 2u}) {
+    Knapsack k = random_knapsack(seed, 12);
+    auto opt = make_cbc_solver()->solve(knapsack_model(k), {});
+    REQUIRE(opt.status == SolveStatus::Optimal);
+    MilpModel m = knapsack_model(k);
+    m.set_initial_solution(opt.solution);
+    auto r = make_cbc_solver()->solve(m, {});
+    INFO("seed " << seed);
+    CHECK(r.start_accepted);
+    CHECK(r.cbc_start_objective == Approx(opt.objective));
+    CHECK_FALSE(r.start_improved);
+    CHECK(r.status == SolveStatus::Optimal);
+    CHECK(r.objective == Approx(opt.objective));
+  }
+}
+
+TEST_CASE("an invalid start is neither valid nor accepted") {
+  Knapsack k{{15, 10, 9, 5}, {1, 5, 3, 4}, 8};
+  MilpModel m = knapsack_model(k);
+  m.set_initial_solution({1, 1, 1, 1});
+  auto r = make_cbc_solver()->solve(m, {});
+  CHECK_FALSE(r.start_valid);
+  CHECK_FALSE(r.start_accepted);
+  CHECK_FALSE(r.start_improved);
+}
+
+TEST_CASE("cbc stopped at any point claims nothing it did not prove") {
+  // The stop request fires at its k-th poll: Cbc's events and Clp's simplex
+  // iterations poll it, so some k stop an LP midway (the root LP among
+  // them), others the search between nodes. Whatever the point, the status
+  // is never infeasible, an optimum is the true one, and the bound never
+  // exceeds the optimum. Deterministic: Cbc polls in the same order.
+  for (unsigned seed : {5u, 6u}) {
+    const Knapsack k = correlated_knapsack(seed, 30);
+    auto truth = make_cbc_solver()->solve(knapsack_model(k), {});
+    REQUIRE(truth.status == SolveStatus::Optimal);
+    int total = 0;
+    MilpOptions count;
+    count.stop_requested = [&] { return ++total < 0; };
+    make_cbc_solver()->solve(knapsack_model(k), count);
+    for (bool with_start : {false, true}) {
+      MilpModel m = knapsack_model(k);
+      std::vector<double> start(k.value.size(), 0.0);  // nothing packed: feasible, value 0
+      if (with_start) m.set_initial_solution(start);
+      int seen_lp_stop = 0;
+      for (int at = 1, prev = 1; at <= total + 1; std::tie(at, prev) = std::make_pair(at + prev, at)) {
+        int calls = 0;
+        MilpOptions o;
+        o.stop_requested = [&] { return ++calls >= at; };
+        auto r = make_cbc_solver()->solve(m, o);
+        INFO("seed " << seed << ", start " << with_start << ", stop at poll " << at << " of " << total << ": "
+                     << to_string(r.status) << ", " << r.message);
+        REQUIRE(r.ok);
+        seen_lp_stop += r.message.find("LP") != std::string::npos;
+        CHECK(r.status != SolveStatus::Infeasible);
+        CHECK(r.status != SolveStatus::Error);
+        CHECK(r.bound <= truth.objective + 1e-6);
+        if (r.status == SolveStatus::Optimal) CHECK(r.objective == Approx(truth.objective));
+        if (!r.solution.empty()) {
+          CHECK(m.max_violation(r.solution) <= 1e-6);
+          CHECK(r.bound <= r.objective + 1e-9);
+        }
+        if (with_start) {
+          REQUIRE_FALSE(r.solution.empty());
+          CHECK(r.objective <= 0 + 1e-9);
+        }
+      }
+      CHECK(seen_lp_stop > 0);  // the LP paths were exercised
+    }
+  }
+}
+
+TEST_CASE("cbc with a deadline already passed returns the start and claims nothing") {
+  std::vector<double> start;
+  MilpModel m = market_split(7, 4, 34, &start);
+  m.set_initial_solution(start);
+  MilpOptions o;
+  o.time_limit = 0;
+  auto r = make_cbc_solver()->solve(m, o);
+  REQUIRE(r.ok);
+  CHECK(r.status == SolveStatus::TimeLimit);
+  CHECK(r.solution == start);
+  CHECK(r.bound == -kInf);
 }
