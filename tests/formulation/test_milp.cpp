@@ -4,6 +4,8 @@
 #include <rapidcheck/catch.h>
 
 #include "helpers.hpp"
+#include "spaplan/bench/generator.hpp"
+#include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/formulation/milp.hpp"
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -267,4 +269,68 @@ TEST_CASE("milp matches enumerate on random small instances with windows and ~")
     RC_ASSERT(bare.status == Status::Optimal);
     RC_ASSERT(std::abs(bare.timing->cost - ref.plan->cost) <= 1e-6 * std::max(1.0, ref.plan->cost));
   });
+}
+
+TEST_CASE("milp at size: the deadline stops the model building and Cbc's root LP, and nothing is claimed") {
+  // Regression (issue 10, item 6): on 3 vehicles x 100 parallel tasks (30 000
+  // rows) `--time-limit 0.5` returned after 17 s: the model was built, loaded
+  // and its root LP solved before any clock was read.
+  auto in = testing::instance_from_scenario(bench::generate({"parallel", 3, 100, 1}), mission::CostKind::Cumulative);
+  bnb::SearchOptions so;
+  so.first_incumbent_only = true;
+  auto sr = bnb::tree_search(in.problem, so, {});
+  REQUIRE(sr.best);
+  const double incumbent = schedule::earliest_timing(in.problem, *sr.best).cost;
+  formulation::MilpSettings s;
+  s.incumbent = sr.best;
+  SECTION("a deadline already passed: the model is not built") {
+    s.time_limit = 0.0;
+    auto r = solve_milp(in.problem, s);
+    CHECK(r.status == Status::TimeLimit);
+    CHECK(r.stats.value("milp_status", "") == "not_built");
+    CHECK_FALSE(r.assignment);
+    CHECK(r.lower_bound == 0);
+  }
+  SECTION("an interrupt already raised: the model is not built") {
+    s.stop_requested = [] { return true; };
+    auto r = solve_milp(in.problem, s);
+    CHECK(r.status == Status::Interrupted);
+    CHECK(r.stats.value("milp_status", "") == "not_built");
+  }
+  SECTION("a short limit: stopped, with the start and a bound below it") {
+    s.time_limit = 0.3;  // the root LP alone takes about 20 s
+    auto r = solve_milp(in.problem, s);
+    CHECK(r.status == Status::TimeLimit);
+    CHECK(r.lower_bound <= incumbent + 1e-6);
+    if (r.assignment) {
+      CHECK(r.timing->cost <= incumbent + 1e-6);
+      CHECK(r.lower_bound <= r.timing->cost + 1e-6);
+    }
+    if (r.stats.value("milp_status", "") != "not_built") {
+      CHECK(r.stats["start_valid"].get<bool>());
+      CHECK(r.stats["start_accepted"].get<bool>());
+      CHECK(r.stats["cbc_start_objective"].get<double>() == Approx(incumbent));
+    }
+  }
+}
+
+TEST_CASE("milp hands the tree search's plan to Cbc as its incumbent") {
+  // Regression (issue 10, item 5): start_accepted meant only that our own
+  // check passed; now it is Cbc's incumbent objective read back from Cbc.
+  auto in = testing::instance_from_json(mission_json("(A + C) || B || (C . A)"), mission::CostKind::Cumulative);
+  bnb::SearchOptions so;
+  so.first_incumbent_only = true;
+  auto sr = bnb::tree_search(in.problem, so, {});
+  REQUIRE(sr.best);
+  const double incumbent = schedule::earliest_timing(in.problem, *sr.best).cost;
+  formulation::MilpSettings s;
+  s.incumbent = sr.best;
+  auto r = solve_milp(in.problem, s);
+  REQUIRE(r.status == Status::Optimal);
+  CHECK(r.stats["start_valid"].get<bool>());
+  CHECK(r.stats["start_accepted"].get<bool>());
+  CHECK(r.stats["cbc_start_objective"].get<double>() == Approx(incumbent));
+  const std::string outcome = r.stats["start_outcome"].get<std::string>();
+  CHECK(outcome == (r.timing->cost < incumbent - 1e-6 ? "improved" : "kept"));
+  CHECK(solve_milp(in.problem, {}).stats["start_outcome"].get<std::string>() == "none");
 }

@@ -7,8 +7,11 @@
 #include <atomic>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common.hpp"  // app::make_planner, app::planner_names
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/planner.hpp"
 #include "spaplan/schedule/problem.hpp"
@@ -67,4 +70,86 @@ TEST_CASE("every planner stops on a raised SIGINT flag", "[reliability][limits]"
 
 TEST_CASE("every planner stops on a time limit of 0", "[reliability][limits]") {
   check_all(schedule::Termination::time_limit(0), Status::TimeLimit);
+}
+
+namespace {
+
+// Every planner (milp and exact also with --refine ipopt) on a generated
+// 16-vehicle, 400-task instance of each family, under a stop condition that
+// has already fired: every stage (the tree search's tables, the MILP's
+// model, Cbc, the refinement) must see it, so the status names the
+// condition, and nothing is claimed. Regression (issue 10, item 6): at this
+// size the tree search's set-up, the MILP's model and Cbc's root LP ran to
+// their end first (minutes), so this test took that long; it asserts the
+// statuses only. enumerate refuses instances this large outright.
+void check_all_at_size(const schedule::Termination& stop, Status expected) {
+  for (const std::string family : {"parallel", "chain", "sync", "mixed"}) {
+    mission::Mission m(bench::generate({family, 16, 400, 1}));
+    const schedule::Problem p = schedule::bind(m, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
+    std::vector<std::pair<std::string, bool>> runs;
+    for (const std::string& name : app::planner_names()) runs.emplace_back(name, false);
+    runs.emplace_back("milp", true);
+    runs.emplace_back("exact", true);
+    for (const auto& [name, refine] : runs) {
+      auto planner = app::make_planner(name);
+      REQUIRE(planner);
+      schedule::SolveOptions o;
+      if (refine) o.extra.emplace_back("refine", "ipopt");
+      schedule::SolveResult r;
+      REQUIRE_NOTHROW(r = planner->solve(p, o, stop));
+      INFO(family << ", " << name << (refine ? " --refine ipopt" : "") << ": status "
+                  << schedule::to_string(r.status) << ", " << r.message);
+      CHECK(r.status != Status::Infeasible);
+      CHECK(r.status != Status::Optimal);
+      if (name == "enumerate") {
+        CHECK(r.status == Status::Error);
+        CHECK_THAT(r.message, Catch::Contains("too large"));
+      } else if (name == "greedy") {
+        CHECK((r.status == expected || r.status == Status::Feasible));
+      } else if (r.status == Status::Error) {
+        // The tree search refuses the synchronized start of the large mixed
+        // instance (issue 14); that is the only error allowed here.
+        CHECK(family == "mixed");
+        CHECK_THAT(r.message, Catch::Contains("joint choices"));
+      } else {
+        CHECK(r.status == expected);
+      }
+      if (r.plan) {
+        CHECK(r.plan->status == r.status);
+        CHECK_FALSE(r.plan->optimal);
+        CHECK(r.plan->lower_bound <= r.plan->cost + 1e-6);
+        CHECK(schedule::verify(p, *r.plan).empty());
+      } else {
+        CHECK_FALSE(r.message.empty());
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every planner stops at size on a time limit of 0", "[reliability][limits]") {
+  check_all_at_size(schedule::Termination::time_limit(0), Status::TimeLimit);
+}
+
+TEST_CASE("every planner stops at size on a raised SIGINT flag", "[reliability][limits]") {
+  std::atomic<bool> flag{true};
+  check_all_at_size(schedule::Termination::flag(&flag), Status::Interrupted);
+}
+
+TEST_CASE("milp and exact stopped by a short limit report no infeasibility and a bound below the cost",
+          "[reliability][limits]") {
+  // 3 vehicles x 100 parallel tasks: neither proves anything in 0.3 s.
+  mission::Mission m(bench::generate({"parallel", 3, 100, 1}));
+  const schedule::Problem p = schedule::bind(m, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
+  for (const std::string name : {"milp", "exact"}) {
+    auto planner = app::make_planner(name);
+    const auto r = planner->solve(p, {}, schedule::Termination::time_limit(0.3));
+    INFO(name << ": status " << schedule::to_string(r.status) << ", " << r.message);
+    CHECK(r.status == Status::TimeLimit);
+    REQUIRE(r.plan);
+    CHECK(r.plan->lower_bound <= r.plan->cost + 1e-6);
+    CHECK(r.plan->stats["gap"].get<double>() >= 0);
+    CHECK(schedule::verify(p, *r.plan).empty());
+  }
 }
