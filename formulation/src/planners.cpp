@@ -19,8 +19,10 @@ using schedule::SolveResult;
 using schedule::Status;
 
 // The share of the time limit kept for the refinement NLP when one is asked
-// for (it takes milliseconds on these models, but must not be starved).
-constexpr double kRefineShare = 0.1;
+// for: the stages before it run under a limit this much shorter. Ipopt takes
+// 0.06 s on 100 tasks, and the stages before it may end up to 0.1 s late
+// (Cbc's last cut pass), so 10% of a 2 s limit was not always enough.
+constexpr double kRefineShare = 0.2;
 
 double gap_of(double cost, double lb) { return cost > 0 ? std::max(0.0, (cost - lb) / cost) : 0.0; }
 
@@ -30,11 +32,6 @@ std::function<bool()> poll(const schedule::Termination& stop) {
   return [&stop] { return stop.should_stop(-1); };
 }
 
-std::optional<double> milp_time(const schedule::Termination& stop, bool refining) {
-  auto left = stop.time_left();
-  if (left && refining) *left *= 1 - kRefineShare;
-  return left;
-}
 
 // A status of a stop that came through poll(): the termination knows why.
 Status stop_status(Status s, const schedule::Termination& stop) {
@@ -108,9 +105,9 @@ double inc_bound(const Incumbent& inc) {
   return inc.best && inc.status != Status::Error ? inc.lower_bound : 0.0;
 }
 
-MilpSettings milp_settings(const schedule::SolveOptions& o, const schedule::Termination& stop, bool refining) {
+MilpSettings milp_settings(const schedule::SolveOptions& o, const schedule::Termination& stop) {
   MilpSettings ms;
-  ms.time_limit = milp_time(stop, refining);
+  ms.time_limit = stop.time_left();
   ms.node_limit = stop.nodes_allowed();
   ms.stop_requested = poll(stop);
   ms.stop_reason = [&stop] { return stop.reason(); };
@@ -132,11 +129,15 @@ SolveResult MilpPlanner::solve(const schedule::Problem& p, const schedule::Solve
   const RefineRequest req = refine_request(o);
   if (!req.error.empty()) return error(req.error);
 
-  Incumbent inc = tree_incumbent(p, true, stop);
-  MilpSettings ms = milp_settings(o, stop, req.options.has_value());
+  // With a refinement and a time limit, kRefineShare of the time is kept for it.
+  schedule::Termination work = stop;
+  if (auto left = stop.time_left(); left && req.options)
+    work = stop | schedule::Termination::time_limit(stop.elapsed() + *left * (1 - kRefineShare));
+  Incumbent inc = tree_incumbent(p, true, work);
+  MilpSettings ms = milp_settings(o, work);
   ms.incumbent = inc.best;
   MilpOutcome mo = solve_milp(p, ms);
-  mo.status = stop_status(mo.status, stop);
+  mo.status = stop_status(mo.status, work);
   if (!mo.assignment) {
     SolveResult r;
     r.status = mo.status;
@@ -182,15 +183,16 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     return s == Status::TimeLimit || s == Status::Interrupted || s == Status::MemoryLimit;
   };
 
-  // Stage 1: the tree search within its node budget and, with a time limit,
-  // kBnbShare of it, so that the MILP gets its turn on large instances.
-  schedule::Termination budget = stop | schedule::Termination::node_limit(std::max(0LL, nodes));
-  // (Under assignment semantics the tree search is the only stage.)
-  if (auto left = stop.time_left(); left && completion)
-    budget = budget | schedule::Termination::time_limit(stop.elapsed() + *left * kBnbShare);
+  // With a refinement and a time limit, kRefineShare of the time is kept
+  // for it: the stages run under `work`, the refinement under `stop`.
+  schedule::Termination work = stop;
+  if (auto left = stop.time_left(); left && refining)
+    work = stop | schedule::Termination::time_limit(stop.elapsed() + *left * (1 - kRefineShare));
+
+  // Stage 1: the tree search within its node budget (a share of the time
+  // would starve it on large instances, whose set-up alone takes seconds).
+  const schedule::Termination budget = work | schedule::Termination::node_limit(std::max(0LL, nodes));
   Incumbent inc = tree_incumbent(p, false, budget);
-  // Its own share spent is not the caller's limit: the stages go on.
-  if (inc.status == Status::TimeLimit && !stop.should_stop(-1)) inc.status = Status::NodeLimit;
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
   if (inc.status == Status::Infeasible && !inc.best) {
@@ -232,7 +234,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   // Stage 2: the MILP, warm-started with the incumbent. With a time limit it
   // gets kMilpShare of what is left, without one kMilpNodes nodes, so that
   // the completed tree search always gets its turn.
-  MilpSettings ms = milp_settings(o, stop, refining);
+  MilpSettings ms = milp_settings(o, work);
   if (ms.time_limit) {
     *ms.time_limit *= kMilpShare;
   } else {
@@ -242,7 +244,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   MilpOutcome mo = solve_milp(p, ms);
   stats["stages"].push_back("milp");
   merge(stats, mo.stats);
-  if (mo.status == Status::Interrupted && stop.should_stop(-1)) mo.status = stop.reason();
+  if (mo.status == Status::Interrupted && work.should_stop(-1)) mo.status = work.reason();
   if (mo.status == Status::Infeasible && !best) {
     SolveResult r;
     r.status = Status::Infeasible;
@@ -266,16 +268,12 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   // completion (or the limit), pruning with the best cost so far.
   Status status = mo.status == Status::Error ? Status::Feasible : mo.status;
   const char* proved_by = "none";
-  const bool time_left = !stop.time_left() || *stop.time_left() > 0;
-  if (!(mo.status == Status::Interrupted || (stop.should_stop(-1) && stop.reason() == Status::Interrupted)) &&
+  const bool time_left = !work.time_left() || *work.time_left() > 0;
+  if (!(mo.status == Status::Interrupted || (work.should_stop(-1) && work.reason() == Status::Interrupted)) &&
       time_left) {
-    schedule::Termination rest = stop;
-    if (refining && stop.time_left()) rest = stop | schedule::Termination::time_limit(stop.elapsed() +
-                                                                                      *stop.time_left() *
-                                                                                          (1 - kRefineShare));
     bnb::SearchOptions so;
     if (best_timing) so.upper_bound = best_timing->cost;
-    bnb::SearchResult sr = bnb::tree_search(p, so, rest);
+    bnb::SearchResult sr = bnb::tree_search(p, so, work);
     stats["stages"].push_back("bnb");
     stats["bnb2_status"] = schedule::to_string(sr.status);
     stats["bnb2_nodes"] = sr.stats.nodes;

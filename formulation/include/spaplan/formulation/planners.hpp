@@ -15,10 +15,9 @@ class MilpPlanner : public schedule::Planner {
                               const schedule::Termination& stop) override;
 };
 
-// Stage 1, the tree search with a deterministic node budget (with a time
-// limit, also at most kBnbShare of it); when it does not finish, stage 2,
-// the MILP warm-started with its incumbent (with a time limit: kMilpShare
-// of the time left; without: at most kMilpNodes nodes);
+// Stage 1, the tree search with a deterministic node budget; when it does
+// not finish, stage 2, the MILP warm-started with its incumbent (with a time
+// limit: kMilpShare of the time left; without: at most kMilpNodes nodes);
 // when that stops without a proof, stage 3, the tree search run to
 // completion (or the limit) with the best cost so far as its upper bound;
 // then the optional refinement. Completion semantics; under assignment
@@ -29,7 +28,6 @@ class MilpPlanner : public schedule::Planner {
 class ExactPlanner : public schedule::Planner {
  public:
   static constexpr long long kNodeBudget = 50000;
-  static constexpr double kBnbShare = 1.0 / 3.0;
   static constexpr double kMilpShare = 1.0 / 3.0;
   static constexpr long long kMilpNodes = 20000;
   std::string name() const override { return "exact"; }
