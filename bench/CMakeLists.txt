@@ -14,4 +14,7 @@ if(SPAPLAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench_bnb bnb_speed.cpp)
   target_link_libraries(bench_bnb PRIVATE spaplan::bnb benchmark::benchmark fmt::fmt spaplan_warnings)
+  # Warm against cold starts of the MILP (docs/results.md); a plain program.
+  add_executable(bench_warm_start warm_start.cpp)
+  target_link_libraries(bench_warm_start PRIVATE spaplan::formulation spaplan::bnb fmt::fmt spaplan_warnings)
 endif()

@@ -694,7 +694,7 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
     out.stats["start_violation"] = viol;
     // A start that violates the model is a bug in the model or the start.
     if (viol > 1e-6 && s.log) s.log("milp: the incumbent violates the model: " + b.model.describe_violation(x0, 1e-6));
-    b.model.set_initial_solution(std::move(x0));
+    if (s.start_to_cbc) b.model.set_initial_solution(std::move(x0));
   }
 
   solvers::MilpOptions mo;
@@ -707,7 +707,7 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   out.stats["start_valid"] = r.start_valid;
   out.stats["start_accepted"] = r.start_accepted;
   if (r.start_accepted) out.stats["cbc_start_objective"] = r.cbc_start_objective;
-  out.stats["start_outcome"] = !s.incumbent      ? "none"
+  out.stats["start_outcome"] = !s.incumbent || !s.start_to_cbc ? "none"
                                : !r.start_valid    ? "invalid"
                                : !r.start_accepted ? (r.status == solvers::SolveStatus::TimeLimit ||
                                                               r.status == solvers::SolveStatus::Interrupted

@@ -251,11 +251,13 @@ class CbcSolverImpl : public MilpSolver {
       cbc.setAllowableFractionGap(o.relative_gap);
       cbc.setCutoffIncrement(o.absolute_gap);
       cbc.setUseElapsedTime(true);
-      if (o.time_limit)
-        // Cbc looks at its clock only between cut passes and nodes: a margin
-        // keeps the whole call within the limit.
-        cbc.setMaximumSeconds(
-            std::max(0.01, 0.85 * (*o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count())));
+      if (o.time_limit) {
+        // Our handlers hold the deadline itself; Cbc's own clock, read only
+        // between cut passes and nodes, is a second line with a margin of
+        // 15% of the time left, at most 1 s.
+        const double left = *o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+        cbc.setMaximumSeconds(std::max(0.01, left - std::min(0.15 * left, 1.0)));
+      }
       if (o.node_limit) cbc.setMaximumNodes(static_cast<int>(std::clamp<long long>(*o.node_limit, 0, 2000000000)));
       add_cuts_and_heuristics(cbc);
       StopHandler events(&stop);

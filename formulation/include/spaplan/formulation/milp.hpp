@@ -19,6 +19,9 @@ struct MilpSettings {
   // A feasible assignment (e.g. the tree search's incumbent): Cbc's first
   // incumbent, and its cost bounds the horizon of every big-M.
   std::optional<schedule::Assignment> incumbent;
+  // false: the incumbent only bounds the horizon and is not handed to Cbc
+  // (to measure what the start itself is worth: bench/warm_start.cpp).
+  bool start_to_cbc = true;
   std::optional<double> time_limit;  // seconds
   std::optional<long long> node_limit;
   std::function<bool()> stop_requested;          // e.g. SIGINT (may include the caller's clock)
