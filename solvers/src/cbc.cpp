@@ -170,7 +170,17 @@ std::unique_ptr<OsiClpSolverInterface> load(const MilpModel& model) {
 // stronger defaults, but its sub-MIP heuristics (feasibility pump, MIP-start
 // "reduced search") trip assertions and crashes of Cbc 2.10 on small models
 // that presolve nearly empties. Cbc copies what it is given.
-void add_cuts_and_heuristics(CbcModel& cbc) {
+// `dive_seconds`: the diving heuristic's own (CPU) time budget, from the time
+// limit: its resolves run on after a stop (each LP is stopped at once, but
+// Clp's set-up of a resolve takes 0.1 s on 100 000 rows, and a dive makes
+// many).
+// Probing is left out on models of more than kMaxProbingIntegers integer
+// variables: one probing pass at the root of a 30 000-binary model ran for
+// seconds between two of Cbc's events (a size rule, so the same model is
+// always searched the same way).
+constexpr int kMaxProbingIntegers = 10000;
+
+void add_cuts_and_heuristics(CbcModel& cbc, std::optional<double> dive_seconds, bool probe) {
   CglProbing probing;
   probing.setUsingObjective(1);
   probing.setMaxPass(1);
@@ -190,7 +200,7 @@ void add_cuts_and_heuristics(CbcModel& cbc) {
   CglMixedIntegerRounding2 mir;
   CglFlowCover flow;
   CglTwomir twomir;
-  cbc.addCutGenerator(&probing, -1, "Probing");
+  if (probe) cbc.addCutGenerator(&probing, -1, "Probing");
   cbc.addCutGenerator(&gomory, -1, "Gomory");
   cbc.addCutGenerator(&knapsack, -1, "Knapsack");
   cbc.addCutGenerator(&clique, -1, "Clique");
@@ -200,6 +210,7 @@ void add_cuts_and_heuristics(CbcModel& cbc) {
   CbcRounding rounding(cbc);
   cbc.addHeuristic(&rounding);
   CbcHeuristicDiveCoefficient dive(cbc);
+  if (dive_seconds) dive.setMaxTime(std::max(0.01, *dive_seconds));
   cbc.addHeuristic(&dive);
 }
 
@@ -235,11 +246,19 @@ class CbcSolverImpl : public MilpSolver {
         std::unique_ptr<OsiClpSolverInterface> osi = load(model);
         osi->passInMessageHandler(&lp_handler);
         osi->getModelPtr()->passInEventHandler(&lp_events);
+        if (stop.fired()) return done(stopped(stop, "while the model was loaded into Cbc"));
+        // The root LP first, on its own: CbcModel::initialSolve re-solves an
+        // LP that did not finish (a refactorization of 30 000 rows after
+        // the deadline), and this one our handler can stop for good.
+        // Dual simplex from the slack basis, no presolve: every step of it
+        // polls our handler (Clp's default here, presolve and a primal
+        // crash, ran 0.5 s on 120 000 rows before its first event).
+        osi->setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+        osi->setHintParam(OsiDoDualInInitial, true, OsiHintDo);
+        osi->initialSolve();
+        if (stop.lp_aborted || stop.fired()) return done(stopped(stop, "in the LP relaxation at the root"));
+        if (osi->isProvenOptimal()) stop.bound_before_abort = osi->getObjValue();
         solver = osi.release();
-      }
-      if (stop.fired()) {
-        delete solver;
-        return done(stopped(stop, "while the model was loaded into Cbc"));
       }
       CbcModel cbc;
       cbc.assignSolver(solver, true);  // no copy of a large model
@@ -251,22 +270,37 @@ class CbcSolverImpl : public MilpSolver {
       cbc.setAllowableFractionGap(o.relative_gap);
       cbc.setCutoffIncrement(o.absolute_gap);
       cbc.setUseElapsedTime(true);
+      std::optional<double> left;
       if (o.time_limit) {
         // Our handlers hold the deadline itself; Cbc's own clock, read only
         // between cut passes and nodes, is a second line with a margin of
         // 15% of the time left, at most 1 s.
-        const double left = *o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
-        cbc.setMaximumSeconds(std::max(0.01, left - std::min(0.15 * left, 1.0)));
+        left = *o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+        cbc.setMaximumSeconds(std::max(0.01, *left - std::min(0.15 * *left, 1.0)));
       }
       if (o.node_limit) cbc.setMaximumNodes(static_cast<int>(std::clamp<long long>(*o.node_limit, 0, 2000000000)));
-      add_cuts_and_heuristics(cbc);
+      int integers = 0;
+      for (const Variable& v : model.variables()) integers += v.integer;
+      add_cuts_and_heuristics(cbc, left ? std::optional<double>(0.5 * *left) : std::nullopt,
+                              integers <= kMaxProbingIntegers);
       StopHandler events(&stop);
       cbc.passInEventHandler(&events);
       if (!start.empty()) hand_over(cbc, model, start, res);
 
-      cbc.initialSolve();
+      const auto t_resolve = Clock::now();
+      cbc.initialSolve();  // from the optimal basis: no iterations, one set-up of Clp
+      const double resolve_seconds = std::chrono::duration<double>(Clock::now() - t_resolve).count();
+      // After a stop Cbc still sets up several LPs (heuristics, its final
+      // check of the incumbent), none of which can be cut short: with less
+      // time left than a few of those its search is skipped.
+      const bool too_late =
+          stop.deadline && std::chrono::duration<double>(*stop.deadline - Clock::now()).count() < 6 * resolve_seconds;
+      if (too_late && !stop.fired()) stop.timed_out = true;
       if (stop.lp_aborted || stop.fired()) {
-        MilpResult r = stopped(stop, "in the LP relaxation at the root");
+        MilpResult r = stopped(stop, too_late ? "before Cbc's search (too little time left for it)"
+                                              : "in the LP relaxation at the root");
+        if (!stop.lp_aborted && finite_bound(stop.bound_before_abort))
+          r.bound = stop.bound_before_abort + model.objective_offset();  // the root LP finished
         r.start_accepted = res.start_accepted;
         r.cbc_start_objective = res.cbc_start_objective;
         return done(r);
@@ -279,8 +313,6 @@ class CbcSolverImpl : public MilpSolver {
                                     : "the LP relaxation is infeasible although a start was given";
         return done(res);
       }
-      // The root LP's value bounds the optimum until Cbc's search says more.
-      if (cbc.solver()->isProvenOptimal()) stop.bound_before_abort = cbc.solver()->getObjValue();
       cbc.branchAndBound();
       read_outcome(cbc, model, o, stop, start, res);
     } catch (const CoinError& e) {
