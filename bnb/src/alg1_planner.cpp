@@ -103,7 +103,8 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
     prev_end = end;
   }
   sum.seconds = stop.elapsed();
-  const double lb = root_lower_bound(p);
+  // Its tables take a second on 16 x 400: under the same stop (0 if it fires).
+  const double lb = root_lower_bound(p, {}, stop);
   sum.root_bound = lb;
   nlohmann::json stats = detail::stats_json(sum);
   stats["psi"] = psi;

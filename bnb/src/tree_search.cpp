@@ -1779,12 +1779,11 @@ std::optional<std::vector<std::vector<int>>> offered_moves(const Problem& p,
 }
 }  // namespace testing
 
-double root_lower_bound(const Problem& p, const SearchOptions& o) {
+double root_lower_bound(const Problem& p, const SearchOptions& o, const schedule::Termination& stop) {
   if (p.mission == nullptr) return 0.0;
   SearchOptions ro = o;
   ro.first_incumbent_only = false;  // with the MST and predecessor tables
-  schedule::Termination none;
-  Engine e(p, ro, none);
+  Engine e(p, ro, stop);
   return e.root_bound_only();
 }
 

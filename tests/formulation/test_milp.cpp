@@ -307,9 +307,13 @@ TEST_CASE("milp at size: the deadline stops the model building and Cbc's root LP
       CHECK(r.lower_bound <= r.timing->cost + 1e-6);
     }
     if (r.stats.value("milp_status", "") != "not_built") {
+      // Stopped in the root LP (solved before the hand-over), or later with
+      // the start as Cbc's incumbent.
       CHECK(r.stats["start_valid"].get<bool>());
-      CHECK(r.stats["start_accepted"].get<bool>());
-      CHECK(r.stats["cbc_start_objective"].get<double>() == Approx(incumbent));
+      const std::string outcome = r.stats["start_outcome"].get<std::string>();
+      CHECK((outcome == "not_handed_over" || outcome == "kept" || outcome == "improved"));
+      if (r.stats["start_accepted"].get<bool>())
+        CHECK(r.stats["cbc_start_objective"].get<double>() == Approx(incumbent));
     }
   }
 }

@@ -72,8 +72,10 @@ struct SearchResult {
 SearchResult tree_search(const schedule::Problem& p, const SearchOptions& o, const schedule::Termination& stop);
 
 // The search's lower bound at the root (0 when the problem cannot be
-// searched): a proven lower bound on the optimum.
-double root_lower_bound(const schedule::Problem& p, const SearchOptions& o = {});
+// searched, or when `stop` fires while the tables are set up): a proven
+// lower bound on the optimum.
+double root_lower_bound(const schedule::Problem& p, const SearchOptions& o = {},
+                        const schedule::Termination& stop = schedule::Termination());
 
 namespace testing {
 // The atom sets of the moves the search offers after playing `prefix` (each
