@@ -200,10 +200,13 @@ class Engine {
   void mst_units();
   void reach_tables();
   bool can_precede(int b, int a) const;
-  // The set-up's tables take seconds on 16 vehicles x 400 tasks: it polls
-  // the termination too (the flag and the clock, not the node limit).
+  // The set-up's tables take seconds on 16 vehicles x 400 tasks: there it
+  // polls the termination too (the flag and the clock, not the node limit).
+  // Smaller set-ups take milliseconds and do not, so that a stop already
+  // raised still gets the dive's plan (a rule by size: deterministic).
+  bool setup_polls_ = false;
   bool setup_halted() {
-    if (!stopped_ && stop_.should_stop(std::numeric_limits<long long>::min())) {
+    if (setup_polls_ && !stopped_ && stop_.should_stop(std::numeric_limits<long long>::min())) {
       stopped_ = true;
       stop_status_ = stop_.reason();
     }
@@ -487,6 +490,9 @@ bool Engine::compile(std::string& err) {
   }
   atom_tables();
   if (!objectives(err)) return false;
+  std::size_t pairs = 0;
+  for (const auto& vo : veh_objs_) pairs += vo.size() * vo.size();
+  setup_polls_ = pairs > (std::size_t{1} << 20);
   if (setup_halted()) return false;
   travel_tables();
   if (setup_halted()) return false;

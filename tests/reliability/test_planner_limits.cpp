@@ -81,7 +81,8 @@ namespace {
 // condition, and nothing is claimed. Regression (issue 10, item 6): at this
 // size the tree search's set-up, the MILP's model and Cbc's root LP ran to
 // their end first (minutes), so this test took that long; it asserts the
-// statuses only. enumerate refuses instances this large outright.
+// statuses only. enumerate refuses instances this large outright, and the
+// tree search some synchronized starts of mixed and sync (issue 14).
 void check_all_at_size(const schedule::Termination& stop, Status expected) {
   for (const std::string family : {"parallel", "chain", "sync", "mixed"}) {
     mission::Mission m(bench::generate({family, 16, 400, 1}));
@@ -107,9 +108,9 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
       } else if (name == "greedy") {
         CHECK((r.status == expected || r.status == Status::Feasible));
       } else if (r.status == Status::Error) {
-        // The tree search refuses the synchronized start of the large mixed
-        // instance (issue 14); that is the only error allowed here.
-        CHECK(family == "mixed");
+        // The tree search refuses a synchronized start of the large mixed
+        // and sync instances (issue 14); that is the only error allowed here.
+        CHECK((family == "mixed" || family == "sync"));
         CHECK_THAT(r.message, Catch::Contains("joint choices"));
       } else {
         CHECK(r.status == expected);
