@@ -208,6 +208,18 @@ class Engine {
   void mst_units();
   void reach_tables();
   bool can_precede(int b, int a) const;
+  // The set-up's tables take seconds on 16 vehicles x 400 tasks: there it
+  // polls the termination too (the flag and the clock, not the node limit).
+  // Smaller set-ups take milliseconds and do not, so that a stop already
+  // raised still gets the dive's plan (a rule by size: deterministic).
+  bool setup_polls_ = false;
+  bool setup_halted() {
+    if (setup_polls_ && !stopped_ && stop_.should_stop(std::numeric_limits<long long>::min())) {
+      stopped_ = true;
+      stop_status_ = stop_.reason();
+    }
+    return stopped_;
+  }
 
   // ---------------------------------------------------------------- state
   void set_i(int& x, int v) {
@@ -495,11 +507,18 @@ bool Engine::compile(std::string& err) {
   }
   atom_tables();
   if (!objectives(err)) return false;
+  std::size_t pairs = 0;
+  for (const auto& vo : veh_objs_) pairs += vo.size() * vo.size();
+  setup_polls_ = pairs > (std::size_t{1} << 20);
+  if (setup_halted()) return false;
   travel_tables();
+  if (setup_halted()) return false;
   reach_tables();
+  if (setup_halted()) return false;
   if (!o_.first_incumbent_only) predecessor_lists();
+  if (setup_halted()) return false;
   mst_units();
-  return true;
+  return !setup_halted();
 }
 
 void Engine::atom_tables() {
@@ -612,6 +631,7 @@ void Engine::travel_tables() {
   for (int v = 0; v < V_; ++v) total += (veh_objs_[v].size() + 1) * veh_objs_[v].size();
   if (total > kMaxTable) return;  // computed on the fly instead
   for (int v = 0; v < V_; ++v) {
+    if (setup_halted()) return;
     const std::size_t n = veh_objs_[v].size();
     table_[v].resize((n + 1) * n);
     for (std::size_t f = 0; f <= n; ++f) {
@@ -694,6 +714,7 @@ void Engine::predecessor_lists() {
   std::vector<std::vector<std::pair<double, int>>> lists(objs_.size());
   for (int v = 0; v < V_; ++v) {
     const auto& vo = veh_objs_[v];
+    if (setup_halted()) return;
     for (int j : vo) {
       for (std::size_t q = 0; q < vo.size(); ++q) {
         int jp = vo[q];
@@ -736,6 +757,7 @@ void Engine::mst_units() {
   // any vehicle that may fly both, costs at least this.
   unit_w_.assign(U * U, kInf);
   for (std::size_t u = 0; u < U; ++u) {
+    if (setup_halted()) return;
     for (std::size_t w = u + 1; w < U; ++w) {
       double best = kInf;
       for (int a : unit_members_[u])
@@ -1791,8 +1813,9 @@ SearchResult Engine::run() {
   SearchResult res;
   std::string err;
   if (!setup(err)) {
-    res.status = Status::Error;
-    res.message = err;
+    // Stopped while setting up: nothing searched, nothing claimed.
+    res.status = stopped_ ? stop_status_ : Status::Error;
+    res.message = stopped_ ? "the search stopped while it set up its tables, before it found a plan" : err;
     return res;
   }
   const bool ub_given = o_.upper_bound.has_value() && std::isfinite(*o_.upper_bound);
@@ -1937,12 +1960,11 @@ std::optional<std::vector<std::vector<int>>> offered_moves(const Problem& p,
 }
 }  // namespace testing
 
-double root_lower_bound(const Problem& p, const SearchOptions& o) {
+double root_lower_bound(const Problem& p, const SearchOptions& o, const schedule::Termination& stop) {
   if (p.mission == nullptr) return 0.0;
   SearchOptions ro = o;
   ro.first_incumbent_only = false;  // with the MST and predecessor tables
-  schedule::Termination none;
-  Engine e(p, ro, none);
+  Engine e(p, ro, stop);
   return e.root_bound_only();
 }
 
