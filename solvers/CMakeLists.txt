@@ -12,6 +12,7 @@ add_library(spaplan_solvers
   src/milp_model.cpp
   src/nlp.cpp
   src/cbc.cpp
+  src/child.cpp
   src/clp.cpp
   src/ipopt.cpp
   src/nlopt.cpp

@@ -299,7 +299,7 @@ class Engine {
   double w_atom(int a) const;
   double mst();
   void first_legs();
-  double water_level(double W, bool with_legs);
+  double water_level(double W, bool with_legs, std::uint64_t mask);
   bool flow_cut(double T);
   double ef(int n, double tin) const;
   void leaf();
@@ -374,8 +374,15 @@ class Engine {
   std::vector<int> enabled_, pending_;
   std::vector<int> units_;
   std::vector<double> units_w_;  // by entry of units_: its remaining work (as in W_in)
+  // Units inside an undecided `+` of composite branches: maybe never flown,
+  // but any of them may be a vehicle's next (first_legs(), flow_cut()).
+  std::vector<int> opt_units_;
+  std::vector<double> opt_units_w_;
   bool composite_alt_ = false;
   std::uint64_t live_mask_ = 0;       // bound(): vehicles allowed on a remaining objective (V <= 64)
+  // bound(), minmax: (remaining work, its vehicles) of each prefix of a `.` or `S`.
+  std::vector<std::pair<double, std::uint64_t>> part_work_;
+  std::vector<double> part_level_;  // levels settled inside undecided `+` (work())
   std::vector<std::uint64_t> vmask_;  // by atom: its allowed vehicles (V <= 64)
   std::vector<std::vector<Child>> buf_;
   std::vector<std::vector<int>> pool_;
@@ -1134,13 +1141,43 @@ double Engine::work(int n) {
         return b;
       }
       composite_alt_ = true;
-      double b = kInf;
-      for (int k : N.kids) b = std::min(b, work(k));
+      // Levels found inside a branch hold only if it is chosen: keep the
+      // least over the branches of each branch's highest level. Its units
+      // are optional: the MST and the flow cover the others only.
+      double b = kInf, lowest = kInf;
+      for (int k : N.kids) {
+        const std::size_t parts = part_work_.size(), levels = part_level_.size(), mark = units_.size();
+        b = std::min(b, work(k));
+        opt_units_.insert(opt_units_.end(), units_.begin() + static_cast<std::ptrdiff_t>(mark), units_.end());
+        opt_units_w_.insert(opt_units_w_.end(), units_w_.begin() + static_cast<std::ptrdiff_t>(mark), units_w_.end());
+        units_.resize(mark);
+        units_w_.resize(mark);
+        double high = -kInf;
+        for (std::size_t i = parts; i < part_work_.size(); ++i)
+          high = std::max(high, water_level(part_work_[i].first, false, part_work_[i].second));
+        for (std::size_t i = levels; i < part_level_.size(); ++i) high = std::max(high, part_level_[i]);
+        part_work_.resize(parts);
+        part_level_.resize(levels);
+        lowest = std::min(lowest, high);
+      }
+      if (lowest > -kInf && lowest < kInf) part_level_.push_back(lowest);
       return b;
     }
     default: {
+      // Minmax: the work of each prefix of a `.` or `S` can only go to the
+      // vehicles allowed on that prefix (a water level per gap, bound()).
+      const bool gaps = minmax_ && V_ <= 64 && (N.op == Op::Seq || N.op == Op::Sync);
       double s = 0;
-      for (int k : N.kids) s += work(k);
+      std::uint64_t m = 0;
+      for (int k : N.kids) {
+        const std::uint64_t outer = live_mask_;
+        if (gaps) live_mask_ = 0;
+        s += work(k);
+        if (!gaps) continue;
+        m |= live_mask_;
+        live_mask_ |= outer;
+        if (s > 0) part_work_.emplace_back(s, m);
+      }
       return s;
     }
   }
@@ -1224,11 +1261,17 @@ double Engine::ef(int n, double tin) const {
 double Engine::bound() {
   units_.clear();
   units_w_.clear();
+  opt_units_.clear();
+  opt_units_w_.clear();
+  part_work_.clear();
+  part_level_.clear();
   composite_alt_ = false;
   live_mask_ = 0;
   const double W_in = work(root_);
   double W = W_in;
-  if (mst_ok_ && !composite_alt_) W = std::max(W, mst());
+  // Over the units that must be flown, the vehicles' paths cut short past
+  // optional ones: no longer only where travel is metric.
+  if (mst_ok_ && (metric_ || opt_units_.empty())) W = std::max(W, mst());
   double sumc = 0, maxc = 0;
   for (int v = 0; v < V_; ++v) {
     sumc += completion(v);
@@ -1240,15 +1283,19 @@ double Engine::bound() {
   // Water level: the vehicles together must absorb W after their ready times.
   // Only the vehicles allowed on some remaining objective absorb work.
   first_legs();
-  double level = water_level(W, false);
+  double level = water_level(W, false, live_mask_);
+  // A prefix whose vehicles are all of them is covered by W.
+  for (const auto& [w, mask] : part_work_)
+    if (mask != live_mask_) level = std::max(level, water_level(w, false, mask));
+  for (double l : part_level_) level = std::max(level, l);
   // A vehicle that flies anything more first flies from its place to it:
   // W_in counts that unit at its cheapest, so the vehicle loses the excess
   // of its cheapest first leg (delta_) on top of its share of W_in.
-  level = std::max(level, water_level(W_in, true));
+  level = std::max(level, water_level(W_in, true, live_mask_));
   const double lb = std::max({maxc, level, ef(root_, release_)});
   // Below the incumbent, ask whether the remaining work fits at all.
   const double T = prune_ - tol(prune_);
-  if (std::isfinite(T) && lb < T && !composite_alt_ && flow_cut(T)) return T;
+  if (std::isfinite(T) && lb < T && flow_cut(T)) return T;
   return lb;
 }
 
@@ -1258,22 +1305,25 @@ double Engine::bound() {
 void Engine::first_legs() {
   delta_.assign(V_, V_ > 64 ? 0.0 : kInf);
   if (V_ > 64) return;
-  for (std::size_t u = 0; u < units_.size(); ++u)
-    for (int a : unit_members_[units_[u]]) {
-      if (dead_[a]) continue;
-      for (int j : atom_objs_[a]) {
-        const Obj& ob = objs_[j];
-        const int v = ob.vehicle;
-        delta_[v] = std::min(delta_[v], std::max(0.0, ob.dur + travel(v, vloc_[v], j) - units_w_[u]));
+  for (const auto* list : {&units_, &opt_units_}) {
+    const auto& w = list == &units_ ? units_w_ : opt_units_w_;
+    for (std::size_t u = 0; u < list->size(); ++u)
+      for (int a : unit_members_[(*list)[u]]) {
+        if (dead_[a]) continue;
+        for (int j : atom_objs_[a]) {
+          const Obj& ob = objs_[j];
+          const int v = ob.vehicle;
+          delta_[v] = std::min(delta_[v], std::max(0.0, ob.dur + travel(v, vloc_[v], j) - w[u]));
+        }
       }
-    }
+  }
   for (double& d : delta_)
     if (!std::isfinite(d)) d = 0.0;
 }
 
-// The least T with sum over the vehicles allowed on a remaining unit of
+// The least T with sum over the vehicles of `mask` (all when V > 64) of
 // max(0, T - r_v (- delta_v)) >= W; -inf when W <= 0.
-double Engine::water_level(double W, bool with_legs) {
+double Engine::water_level(double W, bool with_legs, std::uint64_t mask) {
   if (W <= 0) return -kInf;
   double r[64];
   std::vector<double> rv;
@@ -1284,7 +1334,7 @@ double Engine::water_level(double W, bool with_legs) {
   }
   int n = 0;
   for (int v = 0; v < V_; ++v)
-    if (V_ > 64 || ((live_mask_ >> v) & 1U)) rr[n++] = vready_[v] + (with_legs ? delta_[v] : 0.0);
+    if (V_ > 64 || ((mask >> v) & 1U)) rr[n++] = vready_[v] + (with_legs ? delta_[v] : 0.0);
   std::sort(rr, rr + n);
   double acc = 0;
   for (int i = 0; i < n; ++i) {
@@ -1333,6 +1383,18 @@ bool Engine::flow_cut(double T) {
     }
     if (!any) return true;
   }
+  // A unit inside an undecided `+` need not be flown, but may come first.
+  for (std::size_t u = 0; u < opt_units_.size(); ++u)
+    for (int a : unit_members_[opt_units_[u]]) {
+      if (dead_[a]) continue;
+      const double ab = atom_bound(a);
+      for (int j : atom_objs_[a]) {
+        const Obj& ob = objs_[j];
+        const std::size_t v = static_cast<std::size_t>(ob.vehicle);
+        if (std::max(vready_[v] + reach(ob.vehicle, vloc_[v], j), ab) + ob.dur <= T + tol(T))
+          lose[v] = std::min(lose[v], std::max(0.0, ob.dur + travel(ob.vehicle, vloc_[v], j) - opt_units_w_[u]));
+      }
+    }
   if (!(W > 0)) return false;
   const double eps = 1e-12 * std::max(1.0, W);
   std::vector<double>& in = flow_in_;    // by unit: work routed so far

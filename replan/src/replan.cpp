@@ -165,6 +165,21 @@ Outcome replan(const schedule::Problem& original, const Plan& old, const Request
     return out;
   }
   out.plan = merge(original, old, r, *sr.plan);
+  if (r.order_relaxed) {
+    // The rest was planned without the order that its finished objectives
+    // keep (Residual::order_relaxed): give up rather than write a plan that
+    // no global sequence of assignments allows.
+    if (auto errs = schedule::verify(original, *out.plan); !errs.empty()) {
+      out.plan.reset();
+      out.status = schedule::Status::Unknown;
+      out.message = fmt::format(
+          "after T = {}: the best rest plan found breaks the assignment order of objectives already flown ({}); "
+          "replanning under `--dot assignment` when a finished objective follows, in the spec's order, one "
+          "still to fly does not search for another rest plan yet (docs/semantics.md, \"Replanning\")",
+          rq.at, errs.front());
+      return out;
+    }
+  }
   out.status = out.plan->status;
   out.message = explain(r, rp, sr.message);
   return out;

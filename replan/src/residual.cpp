@@ -530,6 +530,23 @@ void renumber(Term& t, const std::vector<std::string>& standin_task, const std::
   for (Term& k : t.kids) renumber(k, standin_task, standin_vehicle, original, standin_of);
 }
 
+// Under assignment semantics: whether a started objective follows, in the
+// term's order, an objective still to fly (the residual term no longer sees
+// that the started one comes later in the global sequence).
+bool started_after_open(const Term& t, const Past& past, const std::vector<bool>& dead) {
+  if (t.is_atom()) return false;
+  if (t.op == Op::Seq || t.op == Op::Sync) {
+    bool open = false;
+    for (const Term& k : t.kids) {
+      std::vector<int> atoms;
+      collect_atoms(k, atoms);
+      if (open && std::any_of(atoms.begin(), atoms.end(), [&](int a) { return past.started[a]; })) return true;
+      open = open || std::any_of(atoms.begin(), atoms.end(), [&](int a) { return !past.started[a] && !dead[a]; });
+    }
+  }
+  return std::any_of(t.kids.begin(), t.kids.end(), [&](const Term& k) { return started_after_open(k, past, dead); });
+}
+
 // The executed trace through the operational semantics: the started
 // objectives in start order, simultaneous ones as joint moves where the
 // term offers them. Completion semantics only (under assignment semantics
@@ -746,6 +763,8 @@ Residual make_residual(const schedule::Problem& original, const schedule::Plan& 
 
   // The residual term.
   Builder b(original, past);
+  r.order_relaxed =
+      original.dot == mission::DotSemantics::Assignment && started_after_open(original.term, past, b.dead);
   std::optional<Term> rest = b.restrict(original.term);
   bool real_left = false;
   if (rest) {

@@ -18,11 +18,14 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include <chrono>
+#include <cstdint>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "child.hpp"
 #include "spaplan/solvers/milp.hpp"
 
 namespace spaplan::solvers {
@@ -77,14 +80,44 @@ struct StopState {
   }
 };
 
+// In a child process (solve_isolated): what Cbc has found so far, streamed
+// to the parent at Cbc's events, so that a killed child still leaves its
+// last incumbent and its last proven bound behind.
+enum Msg : std::uint8_t { kLog = 1, kIncumbent = 2, kBound = 3, kStart = 4, kFinal = 5 };
+
+struct Progress {
+  detail::Channel* channel = nullptr;
+  int columns = 0;
+  double offset = 0;
+  double sent_objective = kInf;  // Cbc's internal objective of the incumbent sent last
+  double sent_bound = -kInf;
+  long long sent_nodes = -1;
+
+  void report(CbcModel& m, bool bound_holds) {
+    const double obj = m.getMinimizationObjValue();
+    if (const double* x = m.bestSolution(); x && obj < sent_objective) {
+      sent_objective = obj;
+      channel->send(kIncumbent, detail::Packer().nums(std::vector<double>(x, x + columns)).bytes());
+    }
+    const double b = m.getBestPossibleObjValue();
+    const long long nodes = m.getNodeCount();
+    if (bound_holds && std::isfinite(b) && std::abs(b) < 1e30 && (b != sent_bound || nodes != sent_nodes)) {
+      sent_bound = b;
+      sent_nodes = nodes;
+      channel->send(kBound, detail::Packer().num(b + offset).i64(nodes).bytes());
+    }
+  }
+};
+
 class StopHandler : public CbcEventHandler {
  public:
-  explicit StopHandler(StopState* state) : state_(state) {}
+  StopHandler(StopState* state, Progress* progress) : state_(state), progress_(progress) {}
   CbcEventHandler* clone() const override { return new StopHandler(*this); }
   CbcAction event(CbcEvent which) override {
     if (!state_->fired()) {
       // Between nodes and cut passes the tree is consistent: this bound holds.
       if (model_ && !state_->lp_aborted) state_->bound_before_abort = model_->getBestPossibleObjValue();
+      if (model_ && progress_) progress_->report(*model_, !state_->lp_aborted);
       return noAction;
     }
     // Every event checks, and the model is told as well: Cbc honours the
@@ -100,7 +133,8 @@ class StopHandler : public CbcEventHandler {
   }
 
  private:
-  StopState* state_;  // shared by the clones Cbc makes
+  StopState* state_;    // shared by the clones Cbc makes
+  Progress* progress_;  // null: in the caller's process
 };
 
 // Stops Clp's simplex between iterations once the deadline has passed or
@@ -220,7 +254,15 @@ class CbcSolverImpl : public MilpSolver {
  public:
   std::string name() const override { return "cbc"; }
 
+  // With a time limit Cbc runs in a child process that is killed if it
+  // outlives the limit (solve_isolated); otherwise here.
   MilpResult solve(const MilpModel& model, const MilpOptions& o) override {
+    if (o.time_limit) return solve_isolated(model, o);
+    return solve_here(model, o, nullptr);
+  }
+
+ private:
+  static MilpResult solve_here(const MilpModel& model, const MilpOptions& o, Progress* progress) {
     const auto t0 = Clock::now();
     MilpResult res;
     std::vector<double> start = checked_start(model, o);
@@ -283,9 +325,14 @@ class CbcSolverImpl : public MilpSolver {
       for (const Variable& v : model.variables()) integers += v.integer;
       add_cuts_and_heuristics(cbc, left ? std::optional<double>(0.5 * *left) : std::nullopt,
                               integers <= kMaxProbingIntegers);
-      StopHandler events(&stop);
+      StopHandler events(&stop, progress);
       cbc.passInEventHandler(&events);
       if (!start.empty()) hand_over(cbc, model, start, res);
+      if (progress) {
+        progress->channel->send(
+            kStart, detail::Packer().i64(res.start_accepted).num(res.cbc_start_objective).bytes());
+        progress->sent_objective = cbc.getMinimizationObjValue();  // the start: the parent has it
+      }
 
       const auto t_resolve = Clock::now();
       cbc.initialSolve();  // from the optimal basis: no iterations, one set-up of Clp
@@ -323,7 +370,123 @@ class CbcSolverImpl : public MilpSolver {
     return done(res);
   }
 
- private:
+  static std::string pack(const MilpResult& r) {
+    detail::Packer p;
+    p.i64(r.ok).str(r.message).i64(static_cast<long long>(r.status)).num(r.objective).num(r.bound).nums(r.solution);
+    p.i64(r.start_valid).i64(r.start_accepted).i64(r.start_improved).num(r.cbc_start_objective);
+    p.nums(r.row_duals).i64(r.nodes).num(r.seconds);
+    return p.bytes();
+  }
+
+  static std::optional<MilpResult> unpack(const std::string& bytes) {
+    detail::Unpacker u(bytes);
+    MilpResult r;
+    r.ok = u.i64() != 0;
+    r.message = u.str();
+    r.status = static_cast<SolveStatus>(u.i64());
+    r.objective = u.num();
+    r.bound = u.num();
+    r.solution = u.nums();
+    r.start_valid = u.i64() != 0;
+    r.start_accepted = u.i64() != 0;
+    r.start_improved = u.i64() != 0;
+    r.cbc_start_objective = u.num();
+    r.row_duals = u.nums();
+    r.nodes = u.i64();
+    r.seconds = u.num();
+    if (!u.ok()) return std::nullopt;
+    return r;
+  }
+
+  // Cbc in a child process. Past the time limit Cbc still sets up LPs
+  // that no event can cut short (0.7 s on 100 000 rows was measured), so
+  // the parent kills the child a little after the limit and answers from
+  // what the child streamed: its last incumbent and its last bound taken
+  // at a consistent state of the tree. On a stop request the child is told
+  // first and given a moment to answer by itself.
+  static MilpResult solve_isolated(const MilpModel& model, const MilpOptions& o) {
+    const auto t0 = Clock::now();
+    const double limit = std::max(0.0, *o.time_limit);
+    const auto after = std::chrono::duration<double>(std::min(0.05 + 0.02 * limit, 0.2));
+    const auto hard = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit) + after);
+    const auto grace = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.05));
+    std::optional<MilpResult> final;
+    std::vector<double> incumbent;
+    double bound = -kInf;
+    long long nodes = 0;
+    MilpResult start_info;
+    auto work = [&](detail::Channel& ch) {
+      MilpOptions co = o;
+      if (o.log) co.log = [&ch](const std::string& line) { ch.send(kLog, line); };
+      co.stop_requested = [&ch, asked = o.stop_requested] { return ch.stop_asked() || (asked && asked()); };
+      Progress pr;
+      pr.channel = &ch;
+      pr.columns = model.variable_count();
+      pr.offset = model.objective_offset();
+      ch.send(kFinal, pack(solve_here(model, co, &pr)));
+    };
+    auto on_message = [&](const detail::Message& m) {
+      detail::Unpacker u(m.bytes);
+      switch (m.type) {
+        case kLog:
+          if (o.log) o.log(m.bytes);
+          break;
+        case kIncumbent:
+          incumbent = u.nums();
+          break;
+        case kBound:
+          bound = u.num();
+          nodes = u.i64();
+          break;
+        case kStart:
+          start_info.start_accepted = u.i64() != 0;
+          start_info.cbc_start_objective = u.num();
+          break;
+        case kFinal:
+          final = unpack(m.bytes);
+          break;
+        default:
+          break;
+      }
+    };
+    // Past the limit the child stops by itself (or is killed): a stop
+    // request then is the limit itself (a Termination's own clock), not an
+    // interruption.
+    const auto soft = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+    auto interrupt = [&] { return o.stop_requested && Clock::now() < soft && o.stop_requested(); };
+    const detail::ChildRun run = detail::run_in_child(work, on_message, hard, interrupt, grace);
+    if (!run.started) {
+      if (o.log) o.log("spaplan: Cbc runs in this process (" + run.error + ")");
+      return solve_here(model, o, nullptr);
+    }
+    // A stop the child saw through its copy of the caller's condition (its
+    // clock, say) is asked here too, so that the caller's own state, which
+    // may record why it stopped, says so as well.
+    if (o.stop_requested) (void)o.stop_requested();
+    if (final) return *final;
+    const std::vector<double> start = checked_start(model, o);
+    MilpResult r = start_info;
+    r.nodes = nodes;
+    if (run.killed) {
+      r.ok = true;
+      r.status = run.stop_seen ? SolveStatus::Interrupted : SolveStatus::TimeLimit;
+      r.message = run.stop_seen ? "interrupted; Cbc did not stop at once and its process was ended"
+                                : "the time limit was reached; Cbc had not returned and its process was ended";
+      if (!incumbent.empty() && static_cast<int>(incumbent.size()) == model.variable_count() &&
+          model.max_violation(incumbent) <= 1e-6) {
+        r.solution = std::move(incumbent);
+        r.objective = model.objective_value(r.solution);
+      }
+      r.bound = bound;
+    } else {
+      r.ok = false;
+      r.status = SolveStatus::Error;
+      r.message = "Cbc's process ended without a result" +
+                  (run.signal ? " (signal " + std::to_string(run.signal) + ")" : std::string());
+    }
+    return finish(model, o, start, std::move(r), t0);
+  }
+
   // The start if it satisfies the model (integers made exactly integral, so
   // that Cbc's own check cannot reject rounding noise); empty otherwise.
   static std::vector<double> checked_start(const MilpModel& model, const MilpOptions& o) {

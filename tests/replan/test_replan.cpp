@@ -10,6 +10,7 @@
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/replan/replan.hpp"
 #include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/spec/parser.hpp"
 #include "spaplan/spec/semantics.hpp"
@@ -267,6 +268,35 @@ TEST_CASE("assignment semantics: the past need not be a trace", "[replan][dot]")
           require_same_past(l.plan, *out.plan, at);
         }
   }
+}
+
+TEST_CASE("replan: assignment order kept by the past", "[replan][dot]") {
+  // (a || b) . c: v1 flies c first (done at 1 s) while v2 flies a and b,
+  // which the global sequence puts before c. At T = 2 the rest, a || b,
+  // would best give a to v1 (10 m away), after its c: no global sequence
+  // allows that, so replan must not write it.
+  mission::Scenario s = mission::parse_scenario_json(R"({"name": "dot-past",
+    "vehicles": [{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 1000], "speed": 10}],
+    "tasks": [{"id": "a", "position": [20, 0]}, {"id": "b", "position": [0, 1100]}, {"id": "c", "position": [10, 0]}],
+    "spec": "(a || b) . c", "objective": "minmax", "dot": "assignment"})");
+  Loaded l;
+  l.m = std::make_unique<mission::Mission>(std::move(s));
+  l.p = schedule::bind(*l.m, mission::CostKind::Minmax, mission::DotSemantics::Assignment);
+  const schedule::Assignment asg{{{{2, 0}}, {{0, 0}, {1, 0}}}};
+  const auto t = schedule::earliest_timing(l.p, asg);
+  REQUIRE(t.feasible);
+  l.plan = schedule::make_plan(l.p, asg, t);
+  REQUIRE(schedule::verify(l.p, l.plan).empty());
+  auto out = run(l, 2.0);
+  CHECK_FALSE(out.plan);
+  CHECK(out.status == schedule::Status::Unknown);
+  CHECK_FALSE(out.internal);
+  CHECK_THAT(out.message, Catch::Contains("assignment order"));
+  // Where the rest keeps the order anyway, the plan stands: at T = 0.5
+  // nothing has finished yet.
+  auto early = run(l, 0.5);
+  REQUIRE(early.plan);
+  CHECK(schedule::verify(l.p, *early.plan).empty());
 }
 
 TEST_CASE("windows hold after a replan; a late vehicle can break them", "[replan][windows]") {

@@ -88,6 +88,13 @@ struct Residual {
   std::vector<std::string> label;      // by residual atom: how messages name it ("C@v3 (atom 5)")
   std::vector<VehicleStart> vehicles;  // by original vehicle index
   std::vector<int> started;            // original atoms started before T, by start time
+  // `--dot assignment`: a started objective follows, in the term's order,
+  // one still to fly. The residual term cannot say that the rest must keep
+  // such a pair in order (docs/semantics.md, "Replanning"): it is a
+  // relaxation, so a rest plan whose whole plan verifies is still an optimal
+  // continuation when the rest is optimal, and one that does not verify is
+  // given up (replan(): status unknown).
+  bool order_relaxed = false;
   std::vector<std::string> notes;      // for the user (stderr), one line each
 };
 
