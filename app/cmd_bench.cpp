@@ -27,6 +27,7 @@ struct BenchArgs {
   std::vector<std::string> from_csv;
   bool no_header = false;
   bool in_process = false;
+  bool deterministic = false;
   double grace = 10;
 };
 
@@ -135,6 +136,8 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
 
   bench::BenchSummary sum = bench::run_bench(instances, o);
   if (line_open) std::cerr << "\r\x1b[K";
+  if (a.deterministic)
+    for (auto& r : sum.rows) r.seconds = 0;
 
   if (!a.csv.empty()) write_output(a.csv, bench::write_csv(sum.rows, !a.no_header));
   if (!a.md.empty() || a.csv.empty()) write_output(a.md.empty() ? "-" : a.md, bench::write_markdown(sum.rows, o.methods));
@@ -174,6 +177,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
   cmd->add_flag("--in-process", a->in_process,
                 "Solve in this process (for a debugger) instead of one child process per solve, which turns a "
                 "crash into an error row");
+  cmd->add_flag("--deterministic", a->deterministic,
+                "Write every wall-clock time as 0, so that two runs' CSVs can be compared byte for byte");
   cmd->add_option("--grace", a->grace, "Kill a solve still running this many seconds after its time limit")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -2,6 +2,10 @@
 # and the planners built on it: greedy, bnb and the paper's Algorithm 1.
 add_library(spaplan_bnb
   src/tree_search.cpp
+  src/engine_setup.cpp
+  src/engine_moves.cpp
+  src/engine_bounds.cpp
+  src/engine_search.cpp
   src/planner_util.cpp
   src/greedy_planner.cpp
   src/bnb_planner.cpp

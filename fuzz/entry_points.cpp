@@ -16,7 +16,7 @@
 
 // The plan reader's JSON front end is private to mission/ and schedule/; the
 // plan target uses it exactly as read_plan_file does (minus the file).
-#include "../mission/src/json_input.hpp"
+#include "spaplan/mission/json_input.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/mission/scenario.hpp"
 #include "spaplan/schedule/enumerate.hpp"

@@ -7,7 +7,8 @@ add_library(spaplan_mission
 )
 add_library(spaplan::mission ALIAS spaplan_mission)
 target_include_directories(spaplan_mission PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(spaplan_mission PRIVATE spaplan_warnings fmt::fmt nlohmann_json::nlohmann_json)
+# json_input.hpp, a public header, uses fmt and nlohmann/json.
+target_link_libraries(spaplan_mission PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE spaplan_warnings)
 
 # Keep-out routing: Boost.Geometry (buffers, intersection tests) and
 # Boost.Graph (Dijkstra), header-only.

@@ -18,7 +18,7 @@
 #include <utility>
 
 #include "geometry.hpp"
-#include "json_input.hpp"
+#include "spaplan/mission/json_input.hpp"
 #include "spaplan/mission/scenario.hpp"
 
 namespace spaplan::mission {

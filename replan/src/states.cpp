@@ -7,7 +7,7 @@
 
 #include <unordered_map>
 
-#include "../../mission/src/json_input.hpp"
+#include "spaplan/mission/json_input.hpp"
 #include "spaplan/replan/replan.hpp"
 
 namespace spaplan::replan {

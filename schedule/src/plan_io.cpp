@@ -23,7 +23,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "../../mission/src/json_input.hpp"
+#include "spaplan/mission/json_input.hpp"
 #include "spaplan/schedule/plan.hpp"
 
 namespace spaplan::schedule {

@@ -1,8 +1,7 @@
-// Strict JSON input shared by the scenario reader (mission/src/scenario.cpp)
-// and the plan reader (schedule/src/plan_io.cpp): files, JSON text with
-// line:column errors and duplicate-key detection, JSON paths, and typed
-// getters whose errors name the path. Header-only and private to the
-// project (not installed); every error is a mission::InputError.
+// Strict JSON input shared by every reader of the project's JSON files (the
+// scenario, plan and states readers): files, JSON text with line:column
+// errors and duplicate-key detection, JSON paths, and typed getters whose
+// errors name the path. Header-only; every error is a mission::InputError.
 #pragma once
 
 #include <fmt/format.h>
