@@ -13,14 +13,25 @@ struct ImportArgs {
   std::string output;
   double swath = interop::ImportOptions{}.area_swath;
   std::string inside_zone = "move";
+  UxasChoice uxas;
 };
 
 int run_import(const ImportArgs& a) {
   interop::ImportOptions o;
   o.area_swath = a.swath;
   o.inside_zone = a.inside_zone == "error" ? interop::InsideZone::Error : interop::InsideZone::Move;
+  o.uxas_cfg = a.uxas.cfg;
+  o.request = a.uxas.request;
   const interop::ImportResult r = interop::import_uxas(a.dir, o);
   for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  if (!r.cfg_file.empty()) {
+    std::cerr << "note: UxAS configuration " << r.cfg_file << ": objective " << mission::to_string(r.scenario.objective);
+    // The scenario file has no place for a node budget; say how to apply it.
+    if (r.node_limit && *r.node_limit >= 0)
+      std::cerr << "; its NumberNodesMaximum " << *r.node_limit << " is `spaplan solve --node-limit " << *r.node_limit
+                << "` (solve on the folder applies it)";
+    std::cerr << "\n";
+  }
   const std::string text = mission::write_scenario_json(r.scenario);
   if (a.output.empty()) {
     std::cout << text;
@@ -42,6 +53,7 @@ void add_import_command(CLI::App& app, Runner& run) {
                   "A task point inside a keep-out zone: move it just outside (with a warning), or refuse")
       ->check(CLI::IsMember({"move", "error"}))
       ->capture_default_str();
+  add_uxas_options(*cmd, a->uxas);
   cmd->callback([&run, a] { run = [a] { return run_import(*a); }; });
 }
 

@@ -34,11 +34,13 @@ struct SolveArgs {
   double time_limit = -1;
   double memory_limit_mb = -1;
   std::vector<std::pair<std::string, std::string>> extra;
+  UxasChoice uxas;
 };
 
 int run_solve(const SolveArgs& a) {
   std::string spec_origin;
-  mission::Scenario s = load_scenario(a.scenario, &spec_origin);
+  std::optional<long long> cfg_nodes;
+  mission::Scenario s = load_scenario(a.scenario, &spec_origin, a.uxas, &cfg_nodes);
   set_travel(s, a.travel);
   mission::Mission m(std::move(s));
   auto cost = a.objective.empty() ? m.scenario().objective
@@ -65,7 +67,14 @@ int run_solve(const SolveArgs& a) {
 
   schedule::Termination stop = schedule::Termination::flag(&interrupted());
   if (a.time_limit >= 0) stop = stop | schedule::Termination::time_limit(a.time_limit);
-  if (a.node_limit >= 0) stop = stop | schedule::Termination::node_limit(a.node_limit);
+  if (a.node_limit >= 0) {
+    stop = stop | schedule::Termination::node_limit(a.node_limit);
+  } else if (cfg_nodes && *cfg_nodes >= 0) {
+    // UxAS's NumberNodesMaximum: stop once that many nodes were searched and
+    // a plan exists (spaplan's node limit means the same; 0: the first plan).
+    stop = stop | schedule::Termination::node_limit(*cfg_nodes);
+    if (!a.quiet) std::cerr << "note: node limit " << *cfg_nodes << " from the UxAS cfg's NumberNodesMaximum (override with --node-limit, or --uxas-cfg none)\n";
+  }
   if (a.memory_limit_mb > 0)
     stop = stop | schedule::Termination::memory_limit(static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024));
   schedule::SolveOptions opts;
@@ -149,6 +158,7 @@ void add_solve_command(CLI::App& app, Runner& run) {
   cmd->add_option("--loiter", a->loiter, "Loiter pattern drawn in waypoints")
       ->check(CLI::IsMember({"hexagon", "circle"}))
       ->capture_default_str();
+  add_uxas_options(*cmd, a->uxas);
   // Read by the planners from SolveOptions::extra (see formulation/refine.hpp).
   cmd->add_option_function<std::string>(
          "--refine", [a](const std::string& v) { a->extra.emplace_back("refine", v); },

@@ -99,13 +99,27 @@ void drop_wall_clock(nlohmann::json& stats) {
   }
 }
 
-mission::Scenario load_scenario(const std::string& path, std::string* spec_origin) {
+mission::Scenario load_scenario(const std::string& path, std::string* spec_origin, const UxasChoice& uxas,
+                                std::optional<long long>* node_limit) {
   std::error_code ec;
   if (!std::filesystem::is_directory(path, ec)) return mission::read_scenario_file(path);
-  interop::ImportResult r = interop::import_uxas(path);
+  interop::ImportOptions o;
+  o.uxas_cfg = uxas.cfg;
+  o.request = uxas.request;
+  interop::ImportResult r = interop::import_uxas(path, o);
   for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
   if (spec_origin && !r.request_file.empty()) *spec_origin = r.request_file + ": TaskRelationships";
+  if (node_limit) *node_limit = r.node_limit;
   return std::move(r.scenario);
+}
+
+void add_uxas_options(CLI::App& cmd, UxasChoice& uxas) {
+  cmd.add_option("--uxas-cfg", uxas.cfg,
+                 "UxAS configuration file for a folder of messages (default: *cfg*.xml in the folder or its parent; "
+                 "\"none\": ignore it)");
+  cmd.add_option("--request", uxas.request,
+                 "Automation request to plan when the folder has several: its file name (default: the one the UxAS "
+                 "cfg sends last)");
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {

@@ -42,7 +42,17 @@ int report_no_plan(const schedule::Problem& p, const std::string& method, const 
 // For a folder, *spec_origin is set to where its spec came from
 // ("FILE: TaskRelationships"), to relocate spec errors there. Throws
 // mission::InputError.
-mission::Scenario load_scenario(const std::string& path, std::string* spec_origin = nullptr);
+// `uxas`: the import's --uxas-cfg and --request (defaults: the cfg found
+// beside the folder, the request it sends last); *node_limit receives the
+// cfg's NumberNodesMaximum when there is one.
+struct UxasChoice {
+  std::string cfg;
+  std::string request;
+};
+mission::Scenario load_scenario(const std::string& path, std::string* spec_origin = nullptr, const UxasChoice& uxas = {},
+                                std::optional<long long>* node_limit = nullptr);
+// The options above on a subcommand.
+void add_uxas_options(CLI::App& cmd, UxasChoice& uxas);
 
 // Writes via a temporary file in the same folder and a rename, so a killed
 // run never leaves a half-written file. Throws mission::InputError.

@@ -11,12 +11,10 @@
 #include <numbers>
 #include <set>
 
-#include "planar.hpp"
-#include "spaplan/interop/geodesy.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/spec/parser.hpp"
-#include "xml_util.hpp"
+#include "uxas_records.hpp"
 
 namespace spaplan::interop {
 
@@ -26,6 +24,7 @@ namespace fs = std::filesystem;
 using mission::InputError;
 using mission::Point;
 using xml::File;
+using namespace detail;
 
 std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
   std::string out;
@@ -48,40 +47,11 @@ std::string plural(std::size_t n, const char* one, const char* many) {
 
 // ------------------------------------------------------------ records
 
-struct Geo {
-  LatLon at;
-  std::optional<double> alt;
-};
-
-struct Shape {
-  enum Kind { Polygon, Rectangle, Circle } kind = Polygon;
-  std::vector<LatLon> points;
-  LatLon centre;
-  double width = 0, height = 0, rotation = 0, radius = 0;
-};
-
 struct VehicleConfig {
   std::string where;
   double speed = 0;
   std::optional<double> min, max, bank, altitude;
-};
-
-struct VehicleState {
-  std::string where;
-  Geo position;
-  std::optional<double> heading;
-};
-
-struct TaskRec {
-  std::string where;
-  std::string type;
-  mission::TaskKind kind = mission::TaskKind::Point;
-  std::vector<LatLon> points;  // point/loiter: one; line: the polyline
-  Shape area;
-  double radius = 0;
-  std::optional<double> duration;
-  std::vector<long long> eligible;
-  bool view_constraints = false;  // standoff or view angles (not modelled)
+  bool vehicle = true;  // Air/Ground/SurfaceVehicleConfiguration (not a bare EntityConfiguration)
 };
 
 struct ZoneRec {
@@ -102,100 +72,9 @@ struct RequestRec {
   std::string file;
   std::vector<long long> entities, tasks;
   std::string relationships;
+  std::string relationships_where;
   std::optional<long long> region;
 };
-
-// ------------------------------------------------------------ fields
-
-Geo read_location(const File& f, pugi::xml_node loc) {
-  if (std::string(loc.name()) != "Location3D") f.fail(loc, "expected a <Location3D>");
-  const double lat = f.number(loc, "Latitude");
-  if (lat < -90 || lat > 90) f.fail(f.require(loc, "Latitude"), fmt::format("expected a latitude from -90 to 90 degrees, got {}", lat));
-  const double lon = f.number(loc, "Longitude");
-  if (lon < -180 || lon > 180) {
-    f.fail(f.require(loc, "Longitude"), fmt::format("expected a longitude from -180 to 180 degrees, got {}", lon));
-  }
-  return {{lat, lon}, f.optional_number(loc, "Altitude")};
-}
-
-// An object-typed field holding a Location3D (<SearchLocation><Location3D>).
-Geo location_field(const File& f, pugi::xml_node parent, const char* name) {
-  return read_location(f, f.object(f.require(parent, name)));
-}
-
-double positive(const File& f, pugi::xml_node parent, const char* name, const char* what) {
-  const double v = f.number(parent, name);
-  if (!(v > 0)) f.fail(f.require(parent, name), fmt::format("expected {} above 0, got {}", what, v));
-  return v;
-}
-
-std::optional<double> non_negative(const File& f, pugi::xml_node parent, const char* name) {
-  auto v = f.optional_number(parent, name);
-  if (v && *v < 0) f.fail(f.require(parent, name), fmt::format("expected a value of at least 0, got {}", *v));
-  return v;
-}
-
-Shape read_shape(const File& f, pugi::xml_node parent, const char* field) {
-  const pugi::xml_node g = f.object(f.require(parent, field));
-  const std::string type = g.name();
-  Shape s;
-  if (type == "Polygon") {
-    s.kind = Shape::Polygon;
-    const pugi::xml_node list = f.require(g, "BoundaryPoints");
-    for (pugi::xml_node c : list.children())
-      if (c.type() == pugi::node_element) s.points.push_back(read_location(f, c).at);
-    // Closed rings (last point = first) are common; count distinct corners.
-    std::vector<LatLon> distinct = s.points;
-    if (distinct.size() > 1 && distinct.front().lat == distinct.back().lat && distinct.front().lon == distinct.back().lon)
-      distinct.pop_back();
-    if (distinct.size() < 3) f.fail(list, fmt::format("expected at least 3 boundary points, got {}", distinct.size()));
-  } else if (type == "Rectangle") {
-    s.kind = Shape::Rectangle;
-    s.centre = location_field(f, g, "CenterPoint").at;
-    s.width = positive(f, g, "Width", "a width in metres");
-    s.height = positive(f, g, "Height", "a height in metres");
-    s.rotation = f.optional_number(g, "Rotation").value_or(0);
-  } else if (type == "Circle") {
-    s.kind = Shape::Circle;
-    s.centre = location_field(f, g, "CenterPoint").at;
-    s.radius = positive(f, g, "Radius", "a radius in metres");
-  } else {
-    f.fail(g, "unsupported geometry (expected Polygon, Rectangle or Circle)");
-  }
-  return s;
-}
-
-// The shape in local metres. Rectangles: Width east-west and Height
-// north-south before the Rotation (degrees clockwise, from north towards
-// east). Circles: a regular polygon, circumscribed when `cover` (so a
-// keep-out polygon contains the whole circle), else inscribed.
-planar::Ring to_ring(const Shape& s, const LocalFrame& frame, int sides, bool cover) {
-  planar::Ring r;
-  switch (s.kind) {
-    case Shape::Polygon:
-      for (const LatLon& g : s.points) r.push_back(frame.to_local(g));
-      break;
-    case Shape::Rectangle: {
-      const Point c = frame.to_local(s.centre);
-      const double th = s.rotation * std::numbers::pi / 180;
-      const double hw = s.width / 2, hh = s.height / 2;
-      for (auto [e, n] : {std::pair{-hw, -hh}, std::pair{hw, -hh}, std::pair{hw, hh}, std::pair{-hw, hh}}) {
-        r.push_back({c.x + e * std::cos(th) + n * std::sin(th), c.y - e * std::sin(th) + n * std::cos(th)});
-      }
-      break;
-    }
-    case Shape::Circle: {
-      const Point c = frame.to_local(s.centre);
-      const double rr = cover ? s.radius / std::cos(std::numbers::pi / sides) : s.radius;
-      for (int k = 0; k < sides; ++k) {
-        const double a = 2 * std::numbers::pi * k / sides;
-        r.push_back({c.x + rr * std::cos(a), c.y + rr * std::sin(a)});
-      }
-      break;
-    }
-  }
-  return planar::clean(r);
-}
 
 // ------------------------------------------------------------ reading
 
@@ -204,6 +83,7 @@ class Reader {
   explicit Reader(const ImportOptions& o) : o_(o) {}
   void read(const File& f);
   ImportResult build(const std::string& dir, const std::string& name);
+  void set_config(UxasConfig c) { cfg_ = std::move(c); }
 
  private:
   void warn(std::string w) { warnings_.push_back(std::move(w)); }
@@ -216,11 +96,17 @@ class Reader {
   void zone(const File& f, pugi::xml_node n, bool keep_out);
   void region(const File& f, pugi::xml_node n);
   void request(const File& f, pugi::xml_node n);
+  const RequestRec* choose_request(const std::string& dir);
+  std::vector<long long> select_tasks(const RequestRec* req);
+  void check_relationships(const RequestRec& req, const std::vector<mission::Task>& tasks);
 
   ImportOptions o_;
+  UxasConfig cfg_;
+  Interests interests_;
+  std::map<long long, EntityPos> towers_;  // RadioTowerConfiguration positions
   std::vector<std::string> warnings_;
   std::map<long long, VehicleConfig> configs_;
-  std::map<long long, VehicleState> states_;
+  std::map<long long, EntityPos> states_;  // every entity state: vehicles, targets, towers
   std::map<long long, TaskRec> tasks_;
   std::map<long long, ZoneRec> keep_out_, keep_in_;
   std::map<long long, RegionRec> regions_;
@@ -245,19 +131,25 @@ void Reader::store(Map& map, long long id, Rec rec, const char* what) {
 void Reader::read(const File& f) {
   for (pugi::xml_node n : f.messages()) {
     const std::string type = n.name();
-    if (type == "AirVehicleConfiguration") {
+    if (type == "AirVehicleConfiguration" || type == "GroundVehicleConfiguration" ||
+        type == "SurfaceVehicleConfiguration" || type == "EntityConfiguration") {
       vehicle_config(f, n);
-    } else if (type == "AirVehicleState") {
+    } else if (type == "AirVehicleState" || type == "GroundVehicleState" || type == "SurfaceVehicleState" ||
+               type == "EntityState" || type == "RadioTowerState") {
       vehicle_state(f, n);
-    } else if (type == "PointSearchTask" || type == "LineSearchTask" || type == "AreaSearchTask" ||
-               type == "LoiterTask" || type == "MustFlyTask") {
+    } else if (type == "RadioTowerConfiguration") {
+      towers_[f.id(n, "ID")] = {f.where(n), location_field(f, n, "Position"), std::nullopt};
+    } else if (is_task_type(type)) {
       task(f, n);
+    } else if (read_interest(f, n, interests_, warnings_)) {
+      // PointOfInterest, LineOfInterest, AreaOfInterest: named by tasks.
     } else if (type == "KeepOutZone" || type == "KeepInZone") {
       zone(f, n, type == "KeepOutZone");
     } else if (type == "OperatingRegion") {
       region(f, n);
     } else if (type == "AutomationRequest" || type == "TemporalAutomationRequest" ||
-               type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest") {
+               type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest" ||
+               type == "CoordinatedAutomationRequest") {
       request(f, n);
     } else {
       ++unknown_[type];
@@ -276,6 +168,7 @@ void Reader::read(const File& f) {
 void Reader::vehicle_config(const File& f, pugi::xml_node n) {
   VehicleConfig c;
   c.where = f.where(n);
+  c.vehicle = std::string(n.name()) != "EntityConfiguration";
   const long long id = f.id(n, "ID");
   pugi::xml_node profile;
   if (pugi::xml_node p = File::find(n, "NominalFlightProfile")) profile = f.object(p);
@@ -303,63 +196,21 @@ void Reader::vehicle_config(const File& f, pugi::xml_node n) {
     }
   }
   c.altitude = f.optional_number(n, "NominalAltitude");
-  store(configs_, id, std::move(c), "AirVehicleConfiguration of vehicle");
+  store(configs_, id, std::move(c), fmt::format("{} of vehicle", n.name()).c_str());
 }
 
 void Reader::vehicle_state(const File& f, pugi::xml_node n) {
-  VehicleState s;
+  EntityPos s;
   s.where = f.where(n);
   const long long id = f.id(n, "ID");
   s.position = location_field(f, n, "Location");
   s.heading = f.optional_number(n, "Heading");
-  store(states_, id, std::move(s), "AirVehicleState of vehicle");
+  store(states_, id, std::move(s), fmt::format("{} of entity", n.name()).c_str());
 }
 
 void Reader::task(const File& f, pugi::xml_node n) {
-  TaskRec t;
-  t.where = f.where(n);
-  t.type = n.name();
   const long long id = f.id(n, "TaskID");
-  t.eligible = f.id_list(n, "EligibleEntities");
-  if (f.text(n, "Required") == "false") {
-    warn(fmt::format("task {} ({}) has Required false; it is planned like every other task", id, t.where));
-  }
-  if (t.type == "PointSearchTask") {
-    t.kind = mission::TaskKind::Point;
-    t.points.push_back(location_field(f, n, "SearchLocation").at);
-    // CMASI 3: DwellTime is int64 milliseconds.
-    if (auto dwell = non_negative(f, n, "DwellTime")) t.duration = *dwell / 1000;
-    if (f.optional_number(n, "StandoffDistance").value_or(0) != 0) t.view_constraints = true;
-  } else if (t.type == "LineSearchTask") {
-    t.kind = mission::TaskKind::Line;
-    const pugi::xml_node list = f.require(n, "PointList");
-    for (pugi::xml_node c : list.children())
-      if (c.type() == pugi::node_element) t.points.push_back(read_location(f, c).at);
-    if (t.points.size() < 2) f.fail(list, fmt::format("expected at least 2 points, got {}", t.points.size()));
-  } else if (t.type == "AreaSearchTask") {
-    t.kind = mission::TaskKind::Area;
-    t.area = read_shape(f, n, "SearchArea");
-  } else if (t.type == "LoiterTask") {
-    t.kind = mission::TaskKind::Loiter;
-    const pugi::xml_node action = f.object(f.require(n, "DesiredAction"));
-    if (std::string(action.name()) != "LoiterAction") f.fail(action, "expected a <LoiterAction>");
-    t.points.push_back(location_field(f, action, "Location").at);
-    t.radius = non_negative(f, action, "Radius").value_or(0);
-    if (auto ms = f.optional_number(action, "Duration")) {
-      if (*ms < 0) {
-        f.fail(f.require(action, "Duration"), "a negative Duration means loitering forever, so the task would never end");
-      }
-      if (*ms > 0) t.duration = *ms / 1000;  // 0: one orbit (the scenario default)
-    }
-  } else {  // MustFlyTask
-    t.kind = mission::TaskKind::Point;
-    t.points.push_back(location_field(f, n, "Position").at);
-    t.duration = 0;
-  }
-  for (pugi::xml_node list : n.children("ViewAngleList"))
-    for (pugi::xml_node w : list.children())
-      if (w.type() == pugi::node_element) t.view_constraints = true;
-  store(tasks_, id, std::move(t), "task");
+  store(tasks_, id, read_task(f, n, warnings_), "task");
 }
 
 void Reader::zone(const File& f, pugi::xml_node n, bool keep_out) {
@@ -386,8 +237,8 @@ void Reader::region(const File& f, pugi::xml_node n) {
 void Reader::request(const File& f, pugi::xml_node n) {
   // Wrappers carry the user's request in a field.
   const std::string type = n.name();
-  if (type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest") {
-    n = f.object(f.require(n, type == "UniqueAutomationRequest" ? "OriginalRequest" : "TrialRequest"));
+  if (type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest" || type == "CoordinatedAutomationRequest") {
+    n = f.object(f.require(n, type == "ImpactAutomationRequest" ? "TrialRequest" : "OriginalRequest"));
     const std::string inner = n.name();
     if (inner != "AutomationRequest" && inner != "TemporalAutomationRequest") {
       f.fail(n, "expected an <AutomationRequest> or <TemporalAutomationRequest>");
@@ -399,11 +250,127 @@ void Reader::request(const File& f, pugi::xml_node n) {
   r.entities = f.id_list(n, "EntityList");
   r.tasks = f.id_list(n, "TaskList");
   r.relationships = f.text(n, "TaskRelationships");
-  if (auto region = f.optional_integer(n, "OperatingRegion"); region && *region != 0) r.region = *region;
+  if (pugi::xml_node rel = File::find(n, "TaskRelationships")) r.relationships_where = f.where(rel);
+  // Empty (<OperatingRegion/>, as in OpenUxAS 00_Template) or 0: none.
+  if (!f.text(n, "OperatingRegion").empty()) {
+    if (auto region = f.optional_integer(n, "OperatingRegion"); region && *region != 0) r.region = *region;
+  }
   requests_.push_back(std::move(r));
 }
 
 // ------------------------------------------------------------ building
+
+std::string base_name(const std::string& file) { return fs::path(file).filename().string(); }
+
+// The send time of a message file by its name in the cfg's
+// SendMessagesService; copies renamed with a "NNN-" prefix match too.
+std::optional<long long> send_time(const UxasConfig& cfg, const std::string& file) {
+  const std::string name = base_name(file);
+  if (auto it = cfg.send_times.find(name); it != cfg.send_times.end()) return it->second;
+  if (auto dash = name.find('-'); dash != std::string::npos) {
+    if (auto it = cfg.send_times.find(name.substr(dash + 1)); it != cfg.send_times.end()) return it->second;
+  }
+  return std::nullopt;
+}
+
+// One request: the only one; the one --request names; or, as UxAS plans
+// each request in turn and the last one decides the plan flown, the one
+// the cfg's SendMessagesService sends last.
+const RequestRec* Reader::choose_request(const std::string& dir) {
+  if (requests_.empty()) {
+    if (!o_.request.empty()) throw InputError(dir, fmt::format("--request {}: the folder has no automation request", o_.request));
+    warn("no AutomationRequest: planning every task with every vehicle, all in parallel");
+    return nullptr;
+  }
+  std::vector<std::string> where;
+  for (const auto& r : requests_) where.push_back(r.where);
+  if (!o_.request.empty()) {
+    const RequestRec* hit = nullptr;
+    for (const auto& r : requests_) {
+      if (base_name(r.file) != o_.request && r.file != o_.request) continue;
+      if (hit) throw InputError(dir, fmt::format("--request {}: more than one file of that name ({})", o_.request, join(where)));
+      hit = &r;
+    }
+    if (!hit) throw InputError(dir, fmt::format("--request {}: no automation request in a file of that name ({})", o_.request, join(where)));
+    return hit;
+  }
+  if (requests_.size() == 1) return &requests_.front();
+  const RequestRec* last = nullptr;
+  long long last_t = 0;
+  bool tie = false;
+  for (const auto& r : requests_) {
+    const auto t = send_time(cfg_, r.file);
+    if (!t) {
+      last = nullptr;
+      break;
+    }
+    if (!last || *t > last_t) {
+      last = &r;
+      last_t = *t;
+      tie = false;
+    } else if (*t == last_t) {
+      tie = true;
+    }
+  }
+  if (!last || tie) {
+    throw InputError(dir, fmt::format("found {} automation requests ({}) and {}; choose one with --request FILE",
+                                      requests_.size(), join(where),
+                                      tie ? "the UxAS cfg sends the last two at the same time"
+                                          : "no UxAS cfg SendMessagesService that says when each is sent"));
+  }
+  warn(fmt::format("found {} automation requests; planning {}, the last one the UxAS cfg sends (SendTime_ms {}); choose "
+                   "another with --request FILE",
+                   requests_.size(), base_name(last->file), last_t));
+  return last;
+}
+
+// Tasks: the TaskList, or every task.
+std::vector<long long> Reader::select_tasks(const RequestRec* req) {
+  std::vector<long long> task_ids = req ? req->tasks : std::vector<long long>{};
+  if (task_ids.empty()) {
+    for (const auto& [id, t] : tasks_) task_ids.push_back(id);
+    if (req && !task_ids.empty()) warn(fmt::format("the request's TaskList is empty: planning all {}", plural(task_ids.size(), "task", "tasks")));
+    return task_ids;
+  }
+  for (long long id : task_ids) {
+    if (tasks_.count(id)) continue;
+    auto u = unsupported_tasks_.find(id);
+    if (u != unsupported_tasks_.end()) {
+      throw InputError(req->where, fmt::format("TaskList names task {}, a {}, which is not a supported task type ({})", id,
+                                               u->second, supported_task_types()));
+    }
+    throw InputError(req->where, fmt::format("TaskList names task {}, but no task message has TaskID {}", id, id));
+  }
+  return task_ids;
+}
+
+// TaskRelationships, parsed here so a malformed one fails the import at
+// its place: the element, and the line:column inside its text.
+void Reader::check_relationships(const RequestRec& req, const std::vector<mission::Task>& tasks) {
+  const std::string& where = req.relationships_where.empty() ? req.where : req.relationships_where;
+  spec::Term term;
+  try {
+    term = spec::parse_uxas(req.relationships);
+  } catch (const spec::ParseError& e) {
+    std::string msg = e.what();
+    if (msg.rfind("spec:", 0) == 0) msg = msg.substr(5);
+    throw InputError(where, "TaskRelationships:" + msg);
+  }
+  std::set<std::string> named;
+  for (const spec::Term* a : spec::atoms(term)) {
+    named.insert(a->task);
+    if (std::none_of(tasks.begin(), tasks.end(), [&](const mission::Task& t) { return t.id == a->task; })) {
+      throw InputError(req.where, fmt::format("TaskRelationships names p{}, which is not in the TaskList", a->task));
+    }
+  }
+  std::vector<std::string> left;
+  for (const auto& t : tasks)
+    if (!named.count(t.id)) left.push_back(t.id);
+  if (!left.empty()) {
+    warn(fmt::format("tasks {} are in the TaskList but not in TaskRelationships: they are not planned", join(left)));
+  }
+}
+
 
 ImportResult Reader::build(const std::string& dir, const std::string& name) {
   ImportResult res;
@@ -418,31 +385,22 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
                                        plural(static_cast<std::size_t>(total), "message", "messages"), join(names)));
   }
 
-  // The request.
-  const RequestRec* req = nullptr;
-  if (requests_.size() > 1) {
-    std::vector<std::string> where;
-    for (const auto& r : requests_) where.push_back(r.where);
-    throw InputError(dir, fmt::format("found {} automation requests ({}); expected one", requests_.size(), join(where)));
-  }
-  if (requests_.size() == 1) {
-    req = &requests_.front();
-    res.request_file = req->file;
-  } else {
-    warn("no AutomationRequest: planning every task with every vehicle, all in parallel");
-  }
+  const RequestRec* req = choose_request(dir);
+  if (req) res.request_file = req->file;
 
   // Vehicles: the EntityList, or every vehicle with a configuration and a state.
   std::vector<long long> entity_ids = req ? req->entities : std::vector<long long>{};
   if (entity_ids.empty()) {
     for (const auto& [id, c] : configs_) {
+      if (!c.vehicle) continue;  // a target or other entity, not a vehicle
       if (states_.count(id)) {
         entity_ids.push_back(id);
       } else {
-        warn(fmt::format("vehicle {} has an AirVehicleConfiguration ({}) but no AirVehicleState: left out", id, c.where));
+        warn(fmt::format("vehicle {} has a configuration ({}) but no state: left out", id, c.where));
       }
     }
     for (const auto& [id, st] : states_) {
+      if (!configs_.count(id) && st.where.find("AirVehicleState") == std::string::npos) continue;
       if (!configs_.count(id)) {
         warn(fmt::format("vehicle {} has an AirVehicleState ({}) but no AirVehicleConfiguration: left out", id, st.where));
       }
@@ -451,10 +409,14 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   } else {
     for (long long id : entity_ids) {
       if (!configs_.count(id)) {
-        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleConfiguration has ID {}", id, id));
+        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleConfiguration (or "
+                                                 "Ground/SurfaceVehicleConfiguration) has ID {}",
+                                                 id, id));
       }
       if (!states_.count(id)) {
-        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleState has ID {}", id, id));
+        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleState (or "
+                                                 "Ground/SurfaceVehicleState) has ID {}",
+                                                 id, id));
       }
     }
   }
@@ -468,7 +430,7 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   double alt_sum = 0;
   int alt_count = 0;
   for (long long id : entity_ids) {
-    const VehicleState& st = states_.at(id);
+    const EntityPos& st = states_.at(id);
     starts.push_back(st.position.at);
     if (st.position.alt) {
       alt_sum += *st.position.alt;
@@ -481,7 +443,8 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
 
   mission::Scenario s;
   s.name = name;
-  s.objective = mission::CostKind::Cumulative;  // UxAS minimizes the total cost
+  // The cfg's CostFunction; without one, the total (spaplan's default).
+  s.objective = cfg_.objective.value_or(mission::CostKind::Cumulative);
   s.dot = mission::DotSemantics::Assignment;     // UxAS's `.` orders assignments only
   s.origin_lat = origin.lat;
   s.origin_lon = origin.lon;
@@ -489,7 +452,7 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
 
   for (long long id : entity_ids) {
     const VehicleConfig& c = configs_.at(id);
-    const VehicleState& st = states_.at(id);
+    const EntityPos& st = states_.at(id);
     mission::Vehicle v;
     v.id = std::to_string(id);
     v.position = frame.to_local(st.position.at);
@@ -502,24 +465,11 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
     s.vehicles.push_back(std::move(v));
   }
 
-  // Tasks: the TaskList, or every task.
-  std::vector<long long> task_ids = req ? req->tasks : std::vector<long long>{};
-  if (task_ids.empty()) {
-    for (const auto& [id, t] : tasks_) task_ids.push_back(id);
-    if (req && !task_ids.empty()) warn(fmt::format("the request's TaskList is empty: planning all {}", plural(task_ids.size(), "task", "tasks")));
-  } else {
-    for (long long id : task_ids) {
-      if (tasks_.count(id)) continue;
-      auto u = unsupported_tasks_.find(id);
-      if (u != unsupported_tasks_.end()) {
-        throw InputError(req->where, fmt::format("TaskList names task {}, a {}, which is not a supported task type "
-                                                 "(PointSearchTask, LineSearchTask, AreaSearchTask, LoiterTask, MustFlyTask)",
-                                                 id, u->second));
-      }
-      throw InputError(req->where, fmt::format("TaskList names task {}, but no task message has TaskID {}", id, id));
-    }
-  }
+  std::vector<long long> task_ids = select_tasks(req);
   if (task_ids.empty()) throw InputError(dir, "no task to plan (expected task messages such as PointSearchTask)");
+  std::map<long long, EntityPos> entities = towers_;
+  for (const auto& [id, e] : states_) entities[id] = e;
+  for (long long id : task_ids) resolve_task(id, tasks_.at(id), interests_, entities, o_.area_swath, warnings_);
 
   std::vector<long long> unmodelled;
   for (long long id : task_ids) {
@@ -739,24 +689,7 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   if (s.spec.empty()) {
     s.spec = atoms.size() == 1 ? atoms.front() : "|(" + join(atoms, " ") + ")";
   } else {
-    try {
-      const spec::Term term = spec::parse_uxas(s.spec);
-      std::set<std::string> named;
-      for (const spec::Term* a : spec::atoms(term)) {
-        named.insert(a->task);
-        if (std::none_of(s.tasks.begin(), s.tasks.end(), [&](const mission::Task& t) { return t.id == a->task; })) {
-          throw InputError(req->where, fmt::format("TaskRelationships names p{}, which is not in the TaskList", a->task));
-        }
-      }
-      std::vector<std::string> left;
-      for (const auto& t : s.tasks)
-        if (!named.count(t.id)) left.push_back(t.id);
-      if (!left.empty()) {
-        warn(fmt::format("tasks {} are in the TaskList but not in TaskRelationships: they are not planned", join(left)));
-      }
-    } catch (const spec::ParseError&) {
-      // Reported with its location when the spec is bound (solve, parse).
-    }
+    check_relationships(*req, s.tasks);
   }
 
   try {
@@ -789,14 +722,29 @@ ImportResult import_uxas(const std::string& dir, const ImportOptions& options) {
   if (files.empty()) throw InputError(dir, "no *.xml files (expected UxAS LMCP messages)");
 
   Reader reader(options);
+  std::vector<std::string> cfg_warnings;
+  UxasConfig cfg = load_uxas_config(dir, options.uxas_cfg, cfg_warnings);
   for (const fs::path& rel : files) {
     const fs::path full = fs::path(dir) / rel;
-    reader.read(File::load(full.string(), full.generic_string()));
+    const File f = File::load(full.string(), full.generic_string());
+    if (is_uxas_cfg(f)) continue;  // a UxAS configuration, read above when it is the one used
+    reader.read(f);
   }
   fs::path canon = fs::weakly_canonical(fs::path(dir), ec);
-  std::string name = (ec ? fs::path(dir) : canon).filename().string();
+  const fs::path path = ec ? fs::path(dir) : canon;
+  std::string name = path.filename().string();
+  std::string lowered = name;
+  std::transform(lowered.begin(), lowered.end(), lowered.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lowered == "messagestosend" && !path.parent_path().filename().empty()) name = path.parent_path().filename().string();
   if (name.empty()) name = "uxas";
-  return reader.build(dir, name);
+  const std::string cfg_file = cfg.file;
+  const std::optional<long long> nodes = cfg.number_nodes_maximum;
+  reader.set_config(std::move(cfg));
+  ImportResult r = reader.build(dir, name);
+  r.warnings.insert(r.warnings.begin(), cfg_warnings.begin(), cfg_warnings.end());
+  r.cfg_file = cfg_file;
+  r.node_limit = nodes;
+  return r;
 }
 
 }  // namespace spaplan::interop
