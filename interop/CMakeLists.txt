@@ -25,6 +25,8 @@ add_library(spaplan_interop
   src/xml_util.cpp
   src/planar.cpp
   src/uxas_import.cpp
+  src/uxas_messages.cpp
+  src/uxas_zones.cpp
   src/uxas_fields.cpp
   src/uxas_tasks.cpp
   src/uxas_cfg.cpp

@@ -110,12 +110,12 @@ UxasConfig load_uxas_config(const std::string& dir, const std::string& cfg, std:
   } else {
     // Beside the messages: in the folder, then in its parent (OpenUxAS
     // examples keep MessagesToSend/ next to cfg_*.xml).
-    std::error_code ec;
-    const fs::path here = fs::weakly_canonical(fs::path(dir), ec);
-    for (const fs::path& folder : {here, here.parent_path()}) {
-      for (const fs::path& p : candidates(folder)) {
-        const File f = File::load(p.string(), p.generic_string());
-        if (is_uxas_cfg(f)) found.emplace_back(p.generic_string(), parse(f, warnings));
+    // Named from the folder as given, as the messages are.
+    const fs::path given = fs::path(dir).lexically_normal();
+    for (const fs::path& folder : {given, (given / "..").lexically_normal()}) {
+      for (const fs::path& p : candidates(folder.empty() ? fs::path(".") : folder)) {
+        const File f = File::load(p.string(), p.lexically_normal().generic_string());
+        if (is_uxas_cfg(f)) found.emplace_back(f.display(), parse(f, warnings));
       }
       if (!found.empty()) break;
     }

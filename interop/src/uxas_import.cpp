@@ -14,257 +14,25 @@
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/spec/parser.hpp"
-#include "uxas_records.hpp"
+#include "uxas_reader.hpp"
 
 namespace spaplan::interop {
 
-namespace {
-
 namespace fs = std::filesystem;
+
+namespace detail {
+
 using mission::InputError;
 using mission::Point;
 using xml::File;
-using namespace detail;
-
-std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
-  std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += sep;
-    out += s;
-  }
-  return out;
-}
-
-std::string join_ids(const std::vector<long long>& ids) {
-  std::vector<std::string> s;
-  for (long long id : ids) s.push_back(std::to_string(id));
-  return join(s);
-}
-
-std::string plural(std::size_t n, const char* one, const char* many) {
-  return fmt::format("{} {}", n, n == 1 ? one : many);
-}
-
-// ------------------------------------------------------------ records
-
-struct VehicleConfig {
-  std::string where;
-  double speed = 0;
-  std::optional<double> min, max, bank, altitude;
-  bool vehicle = true;  // Air/Ground/SurfaceVehicleConfiguration (not a bare EntityConfiguration)
-};
-
-struct ZoneRec {
-  std::string where;
-  Shape boundary;
-  double padding = 0;
-  std::vector<long long> affected;
-  double start = 0, end = 0;
-};
-
-struct RegionRec {
-  std::string where;
-  std::vector<long long> keep_in, keep_out;
-};
-
-struct RequestRec {
-  std::string where;
-  std::string file;
-  std::vector<long long> entities, tasks;
-  std::string relationships;
-  std::string relationships_where;
-  std::optional<long long> region;
-};
-
-// ------------------------------------------------------------ reading
-
-class Reader {
- public:
-  explicit Reader(const ImportOptions& o) : o_(o) {}
-  void read(const File& f);
-  ImportResult build(const std::string& dir, const std::string& name);
-  void set_config(UxasConfig c) { cfg_ = std::move(c); }
-
- private:
-  void warn(std::string w) { warnings_.push_back(std::move(w)); }
-  template <class Map, class Rec>
-  void store(Map& map, long long id, Rec rec, const char* what);
-
-  void vehicle_config(const File& f, pugi::xml_node n);
-  void vehicle_state(const File& f, pugi::xml_node n);
-  void task(const File& f, pugi::xml_node n);
-  void zone(const File& f, pugi::xml_node n, bool keep_out);
-  void region(const File& f, pugi::xml_node n);
-  void request(const File& f, pugi::xml_node n);
-  const RequestRec* choose_request(const std::string& dir);
-  std::vector<long long> select_tasks(const RequestRec* req);
-  void check_relationships(const RequestRec& req, const std::vector<mission::Task>& tasks);
-
-  ImportOptions o_;
-  UxasConfig cfg_;
-  Interests interests_;
-  std::map<long long, EntityPos> towers_;  // RadioTowerConfiguration positions
-  std::vector<std::string> warnings_;
-  std::map<long long, VehicleConfig> configs_;
-  std::map<long long, EntityPos> states_;  // every entity state: vehicles, targets, towers
-  std::map<long long, TaskRec> tasks_;
-  std::map<long long, ZoneRec> keep_out_, keep_in_;
-  std::map<long long, RegionRec> regions_;
-  std::vector<RequestRec> requests_;
-  std::map<std::string, int> unknown_;
-  std::map<long long, std::string> unsupported_tasks_;  // TaskID -> "Type at where"
-};
-
-// A later message with the same id replaces an earlier one (UxAS keeps the
-// latest), with a warning since it is usually a copy-paste slip.
-template <class Map, class Rec>
-void Reader::store(Map& map, long long id, Rec rec, const char* what) {
-  auto it = map.find(id);
-  if (it != map.end()) {
-    warn(fmt::format("{} {} is defined twice ({} and {}); using the later one", what, id, it->second.where, rec.where));
-    it->second = std::move(rec);
-  } else {
-    map.emplace(id, std::move(rec));
-  }
-}
-
-void Reader::read(const File& f) {
-  for (pugi::xml_node n : f.messages()) {
-    const std::string type = n.name();
-    if (type == "AirVehicleConfiguration" || type == "GroundVehicleConfiguration" ||
-        type == "SurfaceVehicleConfiguration" || type == "EntityConfiguration") {
-      vehicle_config(f, n);
-    } else if (type == "AirVehicleState" || type == "GroundVehicleState" || type == "SurfaceVehicleState" ||
-               type == "EntityState" || type == "RadioTowerState") {
-      vehicle_state(f, n);
-    } else if (type == "RadioTowerConfiguration") {
-      towers_[f.id(n, "ID")] = {f.where(n), location_field(f, n, "Position"), std::nullopt};
-    } else if (is_task_type(type)) {
-      task(f, n);
-    } else if (read_interest(f, n, interests_, warnings_)) {
-      // PointOfInterest, LineOfInterest, AreaOfInterest: named by tasks.
-    } else if (type == "KeepOutZone" || type == "KeepInZone") {
-      zone(f, n, type == "KeepOutZone");
-    } else if (type == "OperatingRegion") {
-      region(f, n);
-    } else if (type == "AutomationRequest" || type == "TemporalAutomationRequest" ||
-               type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest" ||
-               type == "CoordinatedAutomationRequest") {
-      request(f, n);
-    } else {
-      ++unknown_[type];
-      // Remember task ids of unsupported task types, for a precise error
-      // if the request asks for one.
-      if (pugi::xml_node id = File::find(n, "TaskID")) {
-        try {
-          unsupported_tasks_[f.parse_integer(id)] = fmt::format("{} at {}", type, f.where(n));
-        } catch (const InputError&) {
-        }
-      }
-    }
-  }
-}
-
-void Reader::vehicle_config(const File& f, pugi::xml_node n) {
-  VehicleConfig c;
-  c.where = f.where(n);
-  c.vehicle = std::string(n.name()) != "EntityConfiguration";
-  const long long id = f.id(n, "ID");
-  pugi::xml_node profile;
-  if (pugi::xml_node p = File::find(n, "NominalFlightProfile")) profile = f.object(p);
-  if (File::find(n, "NominalSpeed")) {
-    c.speed = positive(f, n, "NominalSpeed", "a speed in m/s");
-  } else if (profile && File::find(profile, "Airspeed")) {
-    c.speed = positive(f, profile, "Airspeed", "a speed in m/s");
-  } else {
-    f.fail(n, "missing <NominalSpeed> (and no NominalFlightProfile/FlightProfile/Airspeed to use instead)");
-  }
-  // 0 means "not given" (the nominal speed), as in the scenario format.
-  c.min = non_negative(f, n, "MinimumSpeed");
-  c.max = non_negative(f, n, "MaximumSpeed");
-  if (c.min && *c.min > c.speed) {
-    f.fail(f.require(n, "MinimumSpeed"), fmt::format("MinimumSpeed {} is above the nominal speed {}", *c.min, c.speed));
-  }
-  if (c.max && *c.max != 0 && *c.max < c.speed) {
-    f.fail(f.require(n, "MaximumSpeed"), fmt::format("MaximumSpeed {} is below the nominal speed {}", *c.max, c.speed));
-  }
-  if (profile) {
-    c.bank = f.optional_number(profile, "MaxBankAngle");
-    if (c.bank && !(*c.bank > 0 && *c.bank < 90)) {
-      f.fail(f.require(profile, "MaxBankAngle"),
-             fmt::format("expected a bank angle above 0 and below 90 degrees, got {}", *c.bank));
-    }
-  }
-  c.altitude = f.optional_number(n, "NominalAltitude");
-  store(configs_, id, std::move(c), fmt::format("{} of vehicle", n.name()).c_str());
-}
-
-void Reader::vehicle_state(const File& f, pugi::xml_node n) {
-  EntityPos s;
-  s.where = f.where(n);
-  const long long id = f.id(n, "ID");
-  s.position = location_field(f, n, "Location");
-  s.heading = f.optional_number(n, "Heading");
-  store(states_, id, std::move(s), fmt::format("{} of entity", n.name()).c_str());
-}
-
-void Reader::task(const File& f, pugi::xml_node n) {
-  const long long id = f.id(n, "TaskID");
-  store(tasks_, id, read_task(f, n, warnings_), "task");
-}
-
-void Reader::zone(const File& f, pugi::xml_node n, bool keep_out) {
-  ZoneRec z;
-  z.where = f.where(n);
-  const long long id = f.id(n, "ZoneID");
-  z.padding = non_negative(f, n, "Padding").value_or(0);
-  z.affected = f.id_list(n, "AffectedAircraft");
-  z.start = f.optional_number(n, "StartTime").value_or(0);
-  z.end = f.optional_number(n, "EndTime").value_or(0);
-  z.boundary = read_shape(f, n, "Boundary");
-  store(keep_out ? keep_out_ : keep_in_, id, std::move(z), keep_out ? "keep-out zone" : "keep-in zone");
-}
-
-void Reader::region(const File& f, pugi::xml_node n) {
-  RegionRec r;
-  r.where = f.where(n);
-  const long long id = f.id(n, "ID");
-  r.keep_in = f.id_list(n, "KeepInAreas");
-  r.keep_out = f.id_list(n, "KeepOutAreas");
-  store(regions_, id, std::move(r), "operating region");
-}
-
-void Reader::request(const File& f, pugi::xml_node n) {
-  // Wrappers carry the user's request in a field.
-  const std::string type = n.name();
-  if (type == "UniqueAutomationRequest" || type == "ImpactAutomationRequest" || type == "CoordinatedAutomationRequest") {
-    n = f.object(f.require(n, type == "ImpactAutomationRequest" ? "TrialRequest" : "OriginalRequest"));
-    const std::string inner = n.name();
-    if (inner != "AutomationRequest" && inner != "TemporalAutomationRequest") {
-      f.fail(n, "expected an <AutomationRequest> or <TemporalAutomationRequest>");
-    }
-  }
-  RequestRec r;
-  r.where = f.where(n);
-  r.file = f.display();
-  r.entities = f.id_list(n, "EntityList");
-  r.tasks = f.id_list(n, "TaskList");
-  r.relationships = f.text(n, "TaskRelationships");
-  if (pugi::xml_node rel = File::find(n, "TaskRelationships")) r.relationships_where = f.where(rel);
-  // Empty (<OperatingRegion/>, as in OpenUxAS 00_Template) or 0: none.
-  if (!f.text(n, "OperatingRegion").empty()) {
-    if (auto region = f.optional_integer(n, "OperatingRegion"); region && *region != 0) r.region = *region;
-  }
-  requests_.push_back(std::move(r));
-}
 
 // ------------------------------------------------------------ building
 
-std::string base_name(const std::string& file) { return fs::path(file).filename().string(); }
+static std::string base_name(const std::string& file) { return fs::path(file).filename().string(); }
 
 // The send time of a message file by its name in the cfg's
 // SendMessagesService; copies renamed with a "NNN-" prefix match too.
-std::optional<long long> send_time(const UxasConfig& cfg, const std::string& file) {
+static std::optional<long long> send_time(const UxasConfig& cfg, const std::string& file) {
   const std::string name = base_name(file);
   if (auto it = cfg.send_times.find(name); it != cfg.send_times.end()) return it->second;
   if (auto dash = name.find('-'); dash != std::string::npos) {
@@ -409,14 +177,10 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   } else {
     for (long long id : entity_ids) {
       if (!configs_.count(id)) {
-        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleConfiguration (or "
-                                                 "Ground/SurfaceVehicleConfiguration) has ID {}",
-                                                 id, id));
+        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleConfiguration has ID {}", id, id));
       }
       if (!states_.count(id)) {
-        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleState (or "
-                                                 "Ground/SurfaceVehicleState) has ID {}",
-                                                 id, id));
+        throw InputError(req->where, fmt::format("EntityList names vehicle {}, but no AirVehicleState has ID {}", id, id));
       }
     }
   }
@@ -518,170 +282,8 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   }
 
   // Zones: those of the request's operating region, or all of them.
-  std::vector<long long> out_ids, in_ids;
-  if (req && req->region) {
-    auto it = regions_.find(*req->region);
-    if (it == regions_.end()) {
-      throw InputError(req->where, fmt::format("OperatingRegion {} is not defined by any OperatingRegion message", *req->region));
-    }
-    const RegionRec& reg = it->second;
-    for (long long id : reg.keep_out) {
-      if (!keep_out_.count(id)) {
-        throw InputError(reg.where, fmt::format("OperatingRegion {}: KeepOutAreas lists zone {}, but no KeepOutZone has ZoneID {}",
-                                                *req->region, id, id));
-      }
-      out_ids.push_back(id);
-    }
-    for (long long id : reg.keep_in) {
-      if (!keep_in_.count(id)) {
-        throw InputError(reg.where, fmt::format("OperatingRegion {}: KeepInAreas lists zone {}, but no KeepInZone has ZoneID {}",
-                                                *req->region, id, id));
-      }
-      in_ids.push_back(id);
-    }
-    std::vector<long long> unused;
-    for (const auto& [id, z] : keep_out_)
-      if (std::find(out_ids.begin(), out_ids.end(), id) == out_ids.end()) unused.push_back(id);
-    if (!unused.empty()) {
-      warn(fmt::format("keep-out {} {} {} not in operating region {}: ignored", unused.size() == 1 ? "zone" : "zones",
-                       join_ids(unused), unused.size() == 1 ? "is" : "are", *req->region));
-    }
-  } else {
-    for (const auto& [id, z] : keep_out_) out_ids.push_back(id);
-    for (const auto& [id, z] : keep_in_) in_ids.push_back(id);
-    if (!regions_.empty() && (!out_ids.empty() || !in_ids.empty())) {
-      warn(fmt::format("the request names no OperatingRegion: using every zone ({} keep-out, {} keep-in)", out_ids.size(),
-                       in_ids.size()));
-    }
-  }
-
-  double padding = 0;
-  std::set<double> paddings;
-  for (long long id : out_ids) {
-    const ZoneRec& z = keep_out_.at(id);
-    paddings.insert(z.padding);
-    padding = std::max(padding, z.padding);
-    if (!z.affected.empty()) {
-      bool all = true;
-      for (long long v : entity_ids) all = all && std::find(z.affected.begin(), z.affected.end(), v) != z.affected.end();
-      if (!all) warn(fmt::format("keep-out zone {} lists AffectedAircraft {}; it is applied to every vehicle", id, join_ids(z.affected)));
-    }
-    if (z.start != 0 || z.end != 0) warn(fmt::format("keep-out zone {} has StartTime/EndTime; it is treated as always active", id));
-    const planar::Ring ring = to_ring(z.boundary, frame, o_.circle_sides, true);
-    if (ring.size() < 3 || std::abs(planar::signed_area(ring)) < 1e-6) {
-      throw InputError(z.where, fmt::format("keep-out zone {}: the Boundary has no area", id));
-    }
-    if (auto c = planar::first_crossing(ring)) {
-      // Split a self-crossing boundary into its loops: the area it encloses
-      // stays keep-out, and each loop is a simple polygon.
-      const std::vector<planar::Ring> loops = planar::split_simple(ring);
-      std::vector<std::string> names;
-      for (std::size_t k = 0; k < loops.size(); ++k) {
-        names.push_back(fmt::format("{}{}", id, static_cast<char>('a' + std::min<std::size_t>(k, 25))));
-        s.keep_out.push_back({names.back(), loops[k]});
-      }
-      const LatLon g = frame.to_geodetic(c->at);
-      warn(fmt::format("keep-out zone {} ({}): its boundary crosses itself near {:.6f}, {:.6f}; its {} loops are used as zones {}",
-                       id, z.where, g.lat, g.lon, loops.size(), join(names)));
-    } else {
-      s.keep_out.push_back({std::to_string(id), ring});
-    }
-  }
-  if (paddings.size() > 1) {
-    warn(fmt::format("keep-out zones have different Padding; the largest, {} m, is used for all", padding));
-  }
-  s.zone_padding = padding;
-
-  // Points no travel can reach: inside a zone grown by its padding, exactly
-  // as the router sees it (mission::padded_zones).
-  const std::vector<mission::PaddedZone> padded = mission::padded_zones(s);
-  auto inside = [&](Point p) -> const mission::PaddedZone* {
-    for (const mission::PaddedZone& z : padded) {
-      if (!planar::contains(z.outer, p)) continue;
-      if (std::none_of(z.holes.begin(), z.holes.end(), [&](const planar::Ring& h) { return planar::contains(h, p); })) {
-        return &z;
-      }
-    }
-    return nullptr;
-  };
-  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-    if (const mission::PaddedZone* z = inside(s.vehicles[i].position)) {
-      throw InputError(states_.at(entity_ids[i]).where,
-                       fmt::format("vehicle {} starts inside keep-out zone {}{}", s.vehicles[i].id, z->id,
-                                   padding > 0 ? fmt::format(" (or within its {} m padding)", padding) : ""));
-    }
-  }
-  // Moves p out of every zone: to the nearest point of the padded boundary
-  // (outer ring or hole) and a metre beyond it; repeated, as that may enter
-  // another zone.
-  auto move_out = [&](Point p) -> std::optional<Point> {
-    for (int step = 0; step < 16; ++step) {
-      const mission::PaddedZone* z = inside(p);
-      if (!z) return p;
-      Point q;
-      double best = planar::boundary_distance(z->outer, p, &q);
-      for (const planar::Ring& h : z->holes) {
-        Point qh;
-        if (const double d = planar::boundary_distance(h, p, &qh); d < best) {
-          best = d;
-          q = qh;
-        }
-      }
-      const double len = std::hypot(q.x - p.x, q.y - p.y);
-      if (len < 1e-9) return std::nullopt;  // inside means strictly inside, so this cannot happen
-      p = {q.x + (q.x - p.x) / len, q.y + (q.y - p.y) / len};
-    }
-    return std::nullopt;
-  };
-  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
-    mission::Task& t = s.tasks[i];
-    const TaskRec& r = tasks_.at(task_ids[i]);
-    std::vector<std::pair<Point*, const char*>> ends;
-    if (t.kind == mission::TaskKind::Point || t.kind == mission::TaskKind::Loiter) {
-      ends.push_back({&t.position, t.kind == mission::TaskKind::Point ? "point" : "loiter centre"});
-    } else if (t.kind == mission::TaskKind::Line) {
-      ends.push_back({&t.path.front(), "first point"});
-      ends.push_back({&t.path.back(), "last point"});
-    }
-    for (auto [p, what] : ends) {
-      const mission::PaddedZone* z = inside(*p);
-      if (!z) continue;
-      const std::string zone_id = z->id;
-      std::optional<Point> moved = o_.inside_zone == InsideZone::Move ? move_out(*p) : std::nullopt;
-      if (!moved) {
-        throw InputError(r.where, fmt::format("{} {}: its {} lies inside keep-out zone {}, where no travel can reach it",
-                                              r.type, t.id, what, zone_id));
-      }
-      warn(fmt::format("{} {} ({}): its {} lies inside keep-out zone {}, where no travel can reach it; moved {:.0f} m "
-                       "to just outside",
-                       r.type, t.id, r.where, what, zone_id, mission::distance(*p, *moved)));
-      *p = *moved;
-    }
-  }
-
-  // Keep-in zones are checked, not enforced on travel.
-  if (!in_ids.empty()) {
-    std::vector<planar::Ring> rings;
-    for (long long id : in_ids) rings.push_back(to_ring(keep_in_.at(id).boundary, frame, o_.circle_sides, false));
-    auto in_some = [&](Point p) {
-      return std::any_of(rings.begin(), rings.end(), [&](const planar::Ring& r) {
-        return planar::contains(r, p) || planar::boundary_distance(r, p) < 1e-6;
-      });
-    };
-    std::vector<std::string> outside;
-    for (const auto& v : s.vehicles)
-      if (!in_some(v.position)) outside.push_back("vehicle " + v.id);
-    for (const auto& t : s.tasks) {
-      std::vector<Point> pts = t.kind == mission::TaskKind::Line   ? t.path
-                               : t.kind == mission::TaskKind::Area ? t.polygon
-                                                                   : std::vector<Point>{t.position};
-      if (!std::all_of(pts.begin(), pts.end(), in_some)) outside.push_back("task " + t.id);
-    }
-    warn(fmt::format("keep-in {} {} {} checked for start and task points but not enforced on travel{}",
-                     in_ids.size() == 1 ? "zone" : "zones", join_ids(in_ids), in_ids.size() == 1 ? "is" : "are",
-                     outside.empty() ? std::string() : "; outside: " + join(outside)));
-  }
-
+  const std::vector<long long> in_ids = add_zones(s, req, frame, entity_ids);
+  place_tasks(s, frame, entity_ids, task_ids, in_ids);
   // The spec: the request's TaskRelationships, else all tasks in parallel.
   std::vector<std::string> atoms;
   for (const auto& t : s.tasks) atoms.push_back("p" + t.id);
@@ -702,9 +304,11 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   return res;
 }
 
-}  // namespace
+}  // namespace detail
 
 ImportResult import_uxas(const std::string& dir, const ImportOptions& options) {
+  using mission::InputError;
+  using xml::File;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "not a folder (expected a folder of UxAS *.xml messages)");
   std::vector<fs::path> files;
@@ -721,6 +325,7 @@ ImportResult import_uxas(const std::string& dir, const ImportOptions& options) {
             [](const fs::path& a, const fs::path& b) { return a.generic_string() < b.generic_string(); });
   if (files.empty()) throw InputError(dir, "no *.xml files (expected UxAS LMCP messages)");
 
+  using namespace detail;
   Reader reader(options);
   std::vector<std::string> cfg_warnings;
   UxasConfig cfg = load_uxas_config(dir, options.uxas_cfg, cfg_warnings);

@@ -1,5 +1,5 @@
 spaplan_add_test(test_interop
-  SOURCES test_import.cpp test_lmcp.cpp test_routing.cpp
+  SOURCES test_import.cpp test_import_tasks.cpp test_lmcp.cpp test_routing.cpp
   LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib)
 
 # The command line on the UxAS examples.
@@ -44,3 +44,51 @@ spaplan_uxas_cli_test(solve_dubins EXIT 0 ARGS solve ${UXAS}/assign-tasks --trav
 spaplan_uxas_cli_test(verify_dubins EXIT 0 ARGS verify ${UXAS}/assign-tasks assign-dubins.json --travel dubins
                       OUT_HAS "valid")
 set_tests_properties(cli.uxas.verify_dubins PROPERTIES DEPENDS cli.uxas.solve_dubins)
+
+# The OpenUxAS examples (scenarios/uxas/<example>/MessagesToSend, their cfg
+# beside): each imports, solves with UxAS's own settings (the cfg's MINMAX
+# and NumberNodesMaximum, a bounded time) and verifies.
+set(OPENUXAS_EXAMPLES 00_Template 02_Example_WaterwaySearch 02a_Ada_WaterwaySearch 02b_Double_WaterwaySearch
+    02c_Ada_ARV_RA_WaterwaySearch 02d_Ada_WPM_WaterwaySearch 03_Example_DistributedCooperation 05_AssignTasks
+    05a_Ada_AssignTasks 06_AutomationDiagram 08_ExampleSparkService 99_Tasks-AngledAreaSearchTask 99_Tasks-BlockadeTask
+    99_Tasks-CmasiAreaSearchTask-Circle 99_Tasks-CmasiAreaSearchTask-Polygon 99_Tasks-CmasiAreaSearchTask-Rectangle
+    99_Tasks-CmasiLineSearchTask 99_Tasks-CmasiPointSearchTask 99_Tasks-CommRelayTask 99_Tasks-CordonTask
+    99_Tasks-EscortTask 99_Tasks-ImpactLineSearchTask 99_Tasks-ImpactPointSearchTask 99_Tasks-LoiterTask
+    99_Tasks-MultiVehicleWatchTask 99_Tasks-MustFlyTask 99_Tasks-PatternSearchTask 99_Tasks-RendezvousTask
+    99_Tasks-WatchTask)
+foreach(ex ${OPENUXAS_EXAMPLES})
+  spaplan_uxas_cli_test(openuxas_solve_${ex} EXIT 0 ARGS solve ${UXAS}/${ex}/MessagesToSend --method bnb --time-limit 30
+                        -o ${ex}-plan.json OUT_HAS "scenario ${ex}  method bnb  objective minmax")
+  spaplan_uxas_cli_test(openuxas_verify_${ex} EXIT 0 ARGS verify ${UXAS}/${ex}/MessagesToSend ${ex}-plan.json
+                        OUT_HAS "valid")
+  set_tests_properties(cli.uxas.openuxas_verify_${ex} PROPERTIES DEPENDS cli.uxas.openuxas_solve_${ex})
+endforeach()
+# NumberNodesMaximum 0 is UxAS's "stop at the first complete assignment":
+# the node limit, so no `optimal` is claimed for 06's 20 tasks.
+spaplan_uxas_cli_test(openuxas_node_limit EXIT 0 ARGS solve ${UXAS}/06_AutomationDiagram/MessagesToSend --time-limit 30
+                      ERR_HAS "note: node limit 0 from the UxAS cfg's NumberNodesMaximum")
+spaplan_uxas_cli_test(openuxas_node_limit_status EXIT 0 ARGS solve ${UXAS}/06_AutomationDiagram/MessagesToSend
+                      --time-limit 30 OUT_HAS "status node_limit")
+spaplan_uxas_cli_test(openuxas_cfg_none EXIT 0 ARGS solve ${UXAS}/99_Tasks-LoiterTask/MessagesToSend --uxas-cfg none
+                      -q --json OUT_HAS "\"objective\": \"cumulative\"")
+spaplan_uxas_cli_test(openuxas_import_note EXIT 0 ARGS import-uxas ${UXAS}/06_AutomationDiagram/MessagesToSend
+                      ERR_HAS "its NumberNodesMaximum 0 is `spaplan solve --node-limit 0`")
+spaplan_uxas_cli_test(openuxas_import_name EXIT 0 ARGS import-uxas ${UXAS}/06_AutomationDiagram/MessagesToSend
+                      OUT_HAS "\"name\": \"06_AutomationDiagram\"")
+spaplan_uxas_cli_test(openuxas_request EXIT 0 ARGS import-uxas ${UXAS}/99_Tasks-BlockadeTask/MessagesToSend
+                      --request AutomationRequest_PointSearch.xml OUT_HAS "\"id\": \"200\"")
+spaplan_uxas_cli_test(openuxas_bad_request EXIT 2 ARGS import-uxas ${UXAS}/99_Tasks-BlockadeTask/MessagesToSend
+                      --request Nope.xml ERR_HAS "--request Nope.xml: no automation request in a file of that name")
+# A cfg given for a folder that has none beside it (copied from
+# ../shared/uxas-runs/firefight): its MINMAX and NumberNodesMaximum 10000.
+spaplan_uxas_cli_test(uxas_cfg_import EXIT 0 ARGS import-uxas ${UXAS}/firefight
+                      --uxas-cfg ${PROJECT_SOURCE_DIR}/scenarios/uxas-runs/firefight/cfg.xml
+                      OUT_HAS "\"objective\": \"minmax\"")
+spaplan_uxas_cli_test(uxas_cfg_solve EXIT 0 ARGS solve ${UXAS}/firefight --time-limit 30
+                      --uxas-cfg ${PROJECT_SOURCE_DIR}/scenarios/uxas-runs/firefight/cfg.xml
+                      ERR_HAS "note: node limit 10000 from the UxAS cfg's NumberNodesMaximum")
+spaplan_uxas_cli_test(uxas_cfg_missing EXIT 2 ARGS import-uxas ${UXAS}/firefight --uxas-cfg no-such-cfg.xml
+                      ERR_HAS "no-such-cfg.xml")
+# A malformed TaskRelationships fails the import, located in the request.
+spaplan_uxas_cli_test(bad_relationships EXIT 2 ARGS import-uxas ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-relationships
+                      ERR_HAS "AutomationRequest.xml:4:3: TaskRelationships:1:11: error:")
