@@ -115,7 +115,8 @@ mission::Scenario load_scenario(const std::string& path, std::string* spec_origi
 
 void add_uxas_options(CLI::App& cmd, UxasChoice& uxas) {
   cmd.add_option("--uxas-cfg", uxas.cfg,
-                 "UxAS configuration file for a folder of messages (default: *cfg*.xml in the folder or its parent; "
+                 "UxAS configuration file for a folder of messages (default: *cfg*.xml in the folder, or beside a "
+                 "MessagesToSend folder; "
                  "\"none\": ignore it)");
   cmd.add_option("--request", uxas.request,
                  "Automation request to plan when the folder has several: its file name (default: the one the UxAS "

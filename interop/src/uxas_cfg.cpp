@@ -110,9 +110,16 @@ UxasConfig load_uxas_config(const std::string& dir, const std::string& cfg, std:
   } else {
     // Beside the messages: in the folder, then in its parent (OpenUxAS
     // examples keep MessagesToSend/ next to cfg_*.xml).
-    // Named from the folder as given, as the messages are.
+    // Named from the folder as given, as the messages are. The parent only
+    // for a MessagesToSend folder (the OpenUxAS layout): elsewhere a cfg
+    // lying one level up (in /tmp, say) belongs to something else.
     const fs::path given = fs::path(dir).lexically_normal();
-    for (const fs::path& folder : {given, (given / "..").lexically_normal()}) {
+    std::vector<fs::path> folders = {given};
+    std::error_code ec;
+    if (lower(fs::weakly_canonical(given, ec).filename().string()) == "messagestosend") {
+      folders.push_back((given / "..").lexically_normal());
+    }
+    for (const fs::path& folder : folders) {
       for (const fs::path& p : candidates(folder.empty() ? fs::path(".") : folder)) {
         const File f = File::load(p.string(), p.lexically_normal().generic_string());
         if (is_uxas_cfg(f)) found.emplace_back(f.display(), parse(f, warnings));

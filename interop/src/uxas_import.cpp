@@ -168,8 +168,7 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
       }
     }
     for (const auto& [id, st] : states_) {
-      if (!configs_.count(id) && st.where.find("AirVehicleState") == std::string::npos) continue;
-      if (!configs_.count(id)) {
+      if (!configs_.count(id) && st.vehicle) {
         warn(fmt::format("vehicle {} has an AirVehicleState ({}) but no AirVehicleConfiguration: left out", id, st.where));
       }
     }

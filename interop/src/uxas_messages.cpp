@@ -86,6 +86,8 @@ void Reader::vehicle_state(const File& f, pugi::xml_node n) {
   const long long id = f.id(n, "ID");
   s.position = location_field(f, n, "Location");
   s.heading = f.optional_number(n, "Heading");
+  const std::string type = n.name();
+  s.vehicle = type != "EntityState" && type != "RadioTowerState";
   store(states_, id, std::move(s), fmt::format("{} of entity", n.name()).c_str());
 }
 

@@ -56,6 +56,7 @@ struct EntityPos {
   std::string where;
   Geo position;
   std::optional<double> heading;
+  bool vehicle = false;  // an Air/Ground/SurfaceVehicleState
 };
 
 // The named geometry that IMPACT tasks refer to by id.

@@ -346,7 +346,7 @@ void resolve_task(long long id, TaskRec& t, const Interests& in, const std::map<
                                                  : std::string(),
                                    t.simplification));
     if (t.number_vehicles > 1) {
-      warnings.push_back(fmt::format("{} {}: UxAS sends up to {} vehicles (NumberVehicles); spaplan plans one", t.type, id,
+      warnings.push_back(fmt::format("{} {}: UxAS plans {} vehicles for it (NumberVehicles); spaplan plans one", t.type, id,
                                      t.number_vehicles));
     }
   } else if (!t.simplification.empty()) {

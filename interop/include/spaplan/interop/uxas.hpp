@@ -34,7 +34,8 @@ struct ImportOptions {
   int circle_sides = 32;
   InsideZone inside_zone = InsideZone::Move;
   // The UxAS configuration file: "" finds `*cfg*.xml` (a <UxAS> element) in
-  // the folder or its parent; "none" uses none; else its path.
+  // the folder, or beside it for a MessagesToSend folder; "none" uses none;
+  // else its path.
   std::string uxas_cfg;
   // Which automation request to plan when there are several: a file name
   // ("": the one the cfg sends last).
