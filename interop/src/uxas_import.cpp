@@ -140,23 +140,8 @@ void Reader::check_relationships(const RequestRec& req, const std::vector<missio
 }
 
 
-ImportResult Reader::build(const std::string& dir, const std::string& name) {
-  ImportResult res;
-  if (!unknown_.empty()) {
-    int total = 0;
-    std::vector<std::string> names;
-    for (const auto& [type, count] : unknown_) {
-      total += count;
-      names.push_back(type);
-    }
-    res.warnings.push_back(fmt::format("skipped {} of unknown types: {}",
-                                       plural(static_cast<std::size_t>(total), "message", "messages"), join(names)));
-  }
-
-  const RequestRec* req = choose_request(dir);
-  if (req) res.request_file = req->file;
-
-  // Vehicles: the EntityList, or every vehicle with a configuration and a state.
+// Vehicles: the EntityList, or every vehicle with a configuration and a state.
+std::vector<long long> Reader::select_vehicles(const RequestRec* req, const std::string& dir) {
   std::vector<long long> entity_ids = req ? req->entities : std::vector<long long>{};
   if (entity_ids.empty()) {
     for (const auto& [id, c] : configs_) {
@@ -186,6 +171,27 @@ ImportResult Reader::build(const std::string& dir, const std::string& name) {
   if (entity_ids.empty()) {
     throw InputError(dir, "no vehicle to plan for (expected AirVehicleConfiguration and AirVehicleState messages)");
   }
+  return entity_ids;
+}
+
+ImportResult Reader::build(const std::string& dir, const std::string& name) {
+  ImportResult res;
+  if (!unknown_.empty()) {
+    int total = 0;
+    std::vector<std::string> names;
+    for (const auto& [type, count] : unknown_) {
+      total += count;
+      names.push_back(type);
+    }
+    res.warnings.push_back(fmt::format("skipped {} of unknown types: {}",
+                                       plural(static_cast<std::size_t>(total), "message", "messages"), join(names)));
+  }
+
+  const RequestRec* req = choose_request(dir);
+  if (req) res.request_file = req->file;
+
+  // Vehicles: the EntityList, or every vehicle with a configuration and a state.
+  const std::vector<long long> entity_ids = select_vehicles(req, dir);
   const std::set<long long> entity_set(entity_ids.begin(), entity_ids.end());
 
   // The local frame: centred at the mean initial position of the vehicles.

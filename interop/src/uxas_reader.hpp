@@ -88,6 +88,7 @@ class Reader {
   void request(const xml::File& f, pugi::xml_node n);
   const RequestRec* choose_request(const std::string& dir);
   std::vector<long long> select_tasks(const RequestRec* req);
+  std::vector<long long> select_vehicles(const RequestRec* req, const std::string& dir);
   void check_relationships(const RequestRec& req, const std::vector<mission::Task>& tasks);
   std::vector<long long> add_zones(mission::Scenario& s, const RequestRec* req, const LocalFrame& frame,
                                    const std::vector<long long>& entity_ids);
