@@ -33,10 +33,11 @@ struct ReplanArgs {
   long long node_limit = -1;
   double time_limit = -1;
   double memory_limit_mb = -1;
+  UxasChoice uxas;
 };
 
 int run_replan(const ReplanArgs& a) {
-  mission::Scenario s = load_scenario(a.scenario);
+  mission::Scenario s = load_scenario(a.scenario, nullptr, a.uxas);
   set_travel(s, a.travel);
   mission::Mission m(std::move(s));
   schedule::Plan old = schedule::read_plan_file(a.plan);
@@ -160,6 +161,7 @@ void add_replan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--loiter", a->loiter, "Loiter pattern drawn in waypoints")
       ->check(CLI::IsMember({"hexagon", "circle"}))
       ->capture_default_str();
+  add_uxas_options(*cmd, a->uxas);
   cmd->callback([&run, a] { run = [a] { return run_replan(*a); }; });
 }
 

@@ -12,6 +12,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("verify", "Check a plan against a scenario's SPA semantics (exit 0 valid, 1 not)");
   struct Args {
     std::string scenario, plan, dot, travel;
+    UxasChoice uxas;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENARIO", a->scenario, "Scenario file")->required();
@@ -22,9 +23,10 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "Travel model the plan was made with (default: the scenario's); travel no faster than max speed "
                   "along it is accepted")
       ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
+  add_uxas_options(*cmd, a->uxas);
   cmd->callback([&run, a] {
     run = [a] {
-      mission::Scenario s = load_scenario(a->scenario);
+      mission::Scenario s = load_scenario(a->scenario, nullptr, a->uxas);
       schedule::Plan plan = schedule::read_plan_file(a->plan);
       set_travel(s, a->travel);
       mission::Mission m(std::move(s));

@@ -92,3 +92,9 @@ spaplan_uxas_cli_test(uxas_cfg_missing EXIT 2 ARGS import-uxas ${UXAS}/firefight
 # A malformed TaskRelationships fails the import, located in the request.
 spaplan_uxas_cli_test(bad_relationships EXIT 2 ARGS import-uxas ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-relationships
                       ERR_HAS "AutomationRequest.xml:4:3: TaskRelationships:1:11: error:")
+# A plan solved for one request of several verifies with the same --request.
+spaplan_uxas_cli_test(openuxas_request_solve EXIT 0 ARGS solve ${UXAS}/99_Tasks-BlockadeTask/MessagesToSend
+                      --request AutomationRequest_PointSearch.xml -q -o blockade-point.json)
+spaplan_uxas_cli_test(openuxas_request_verify EXIT 0 ARGS verify ${UXAS}/99_Tasks-BlockadeTask/MessagesToSend
+                      blockade-point.json --request AutomationRequest_PointSearch.xml OUT_HAS "valid")
+set_tests_properties(cli.uxas.openuxas_request_verify PROPERTIES DEPENDS cli.uxas.openuxas_request_solve)
