@@ -73,7 +73,9 @@ int run_solve(const SolveArgs& a) {
     // UxAS's NumberNodesMaximum: stop once that many nodes were searched and
     // a plan exists (spaplan's node limit means the same; 0: the first plan).
     stop = stop | schedule::Termination::node_limit(*cfg_nodes);
-    if (!a.quiet) std::cerr << "note: node limit " << *cfg_nodes << " from the UxAS cfg's NumberNodesMaximum (override with --node-limit, or --uxas-cfg none)\n";
+    if (!a.quiet)
+      std::cerr << "note: node limit " << *cfg_nodes
+                << " from the UxAS cfg's NumberNodesMaximum (override with --node-limit, or --uxas-cfg none)\n";
   }
   if (a.memory_limit_mb > 0)
     stop = stop | schedule::Termination::memory_limit(static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024));

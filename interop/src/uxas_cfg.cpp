@@ -22,7 +22,9 @@ using mission::InputError;
 using xml::File;
 
 // Element names from <UxAS> down to `n`, for messages.
-std::string service_path(pugi::xml_node n) { return fmt::format("UxAS/Service[@Type=\"{}\"]", n.attribute("Type").value()); }
+std::string service_path(pugi::xml_node n) {
+  return fmt::format("UxAS/Service[@Type=\"{}\"]", n.attribute("Type").value());
+}
 
 long long integer_attribute(const File& f, pugi::xml_node n, const char* name) {
   const std::string text = n.attribute(name).value();
@@ -51,9 +53,10 @@ Parsed parse(const File& f, std::vector<std::string>& warnings) {
       const std::string cost = s.attribute("CostFunction").value();
       p.objective = cost == "CUMULATIVE" ? mission::CostKind::Cumulative : mission::CostKind::Minmax;
       if (!cost.empty() && cost != "CUMULATIVE" && cost != "MINMAX") {
-        warnings.push_back(fmt::format("{}: CostFunction \"{}\" is neither CUMULATIVE nor MINMAX; UxAS then uses MINMAX, "
-                                       "and so does spaplan",
-                                       f.where(s), cost));
+        warnings.push_back(
+            fmt::format("{}: CostFunction \"{}\" is neither CUMULATIVE nor MINMAX; UxAS then uses MINMAX, "
+                        "and so does spaplan",
+                        f.where(s), cost));
       }
       p.nodes = s.attribute("NumberNodesMaximum").empty() ? 0 : integer_attribute(f, s, "NumberNodesMaximum");
     } else if (type == "SendMessagesService") {
@@ -151,9 +154,10 @@ UxasConfig load_uxas_config(const std::string& dir, const std::string& cfg, std:
     out.assignment_where = chosen->second.where;
   } else if (!found.empty()) {
     out.file = found.front().first;
-    warnings.push_back(fmt::format("the UxAS configuration {} has no AssignmentTreeBranchBoundService: its objective and "
-                                   "node budget are not known, spaplan's defaults are used",
-                                   out.file));
+    warnings.push_back(
+        fmt::format("the UxAS configuration {} has no AssignmentTreeBranchBoundService: its objective and "
+                    "node budget are not known, spaplan's defaults are used",
+                    out.file));
   }
   return out;
 }

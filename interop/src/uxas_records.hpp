@@ -61,9 +61,9 @@ struct EntityPos {
 
 // The named geometry that IMPACT tasks refer to by id.
 struct Interests {
-  std::map<long long, std::pair<std::string, Geo>> points;                  // PointOfInterest
-  std::map<long long, std::pair<std::string, std::vector<LatLon>>> lines;   // LineOfInterest
-  std::map<long long, std::pair<std::string, Shape>> areas;                 // AreaOfInterest
+  std::map<long long, std::pair<std::string, Geo>> points;                 // PointOfInterest
+  std::map<long long, std::pair<std::string, std::vector<LatLon>>> lines;  // LineOfInterest
+  std::map<long long, std::pair<std::string, Shape>> areas;                // AreaOfInterest
 };
 
 // ---- fields (uxas_fields.cpp)

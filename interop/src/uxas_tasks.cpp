@@ -66,7 +66,8 @@ void loiter_task(const File& f, pugi::xml_node n, TaskRec& t) {
   t.points.push_back(location_field(f, action, "Location").at);
   t.radius = non_negative(f, action, "Radius").value_or(0);
   if (auto ms = f.optional_number(action, "Duration")) {
-    if (*ms < 0) f.fail(f.require(action, "Duration"), "a negative Duration means loitering forever, so the task would never end");
+    if (*ms < 0)
+      f.fail(f.require(action, "Duration"), "a negative Duration means loitering forever, so the task would never end");
     if (*ms > 0) t.duration = *ms / 1000;  // 0: one orbit (the scenario default)
   }
 }
@@ -78,7 +79,8 @@ void impact_point_search(const File& f, pugi::xml_node n, TaskRec& t, std::vecto
   t.kind = TaskKind::Point;
   t.point_ref = optional_ref(f, n, "SearchLocationID");
   if (!t.point_ref) {
-    if (!has_object(n, "SearchLocation")) f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
+    if (!has_object(n, "SearchLocation"))
+      f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
     t.points.push_back(location_field(f, n, "SearchLocation").at);
   }
   t.duration = dwell_seconds(f, n);
@@ -90,8 +92,8 @@ void impact_point_search(const File& f, pugi::xml_node n, TaskRec& t, std::vecto
     t.points.assign(1, location_field(f, action, "Location").at);
     t.point_ref.reset();  // the action's location is where the vehicle flies
   } else {
-    warnings.push_back(fmt::format("ImpactPointSearchTask at {}: its LoiterAction has no <Location>; the search location is used",
-                                   t.where));
+    warnings.push_back(fmt::format(
+        "ImpactPointSearchTask at {}: its LoiterAction has no <Location>; the search location is used", t.where));
   }
   const double radius = optional_value(f, action, "Radius").value_or(0);
   const double ms = optional_value(f, action, "Duration").value_or(0);
@@ -101,9 +103,10 @@ void impact_point_search(const File& f, pugi::xml_node n, TaskRec& t, std::vecto
     t.radius = radius;
     t.duration = ms / 1000;
   } else if (ms < 0) {
-    warnings.push_back(fmt::format("ImpactPointSearchTask at {}: its LoiterAction loiters forever (Duration {}); only the "
-                                   "arrival is planned",
-                                   t.where, ms));
+    warnings.push_back(
+        fmt::format("ImpactPointSearchTask at {}: its LoiterAction loiters forever (Duration {}); only the "
+                    "arrival is planned",
+                    t.where, ms));
   }
 }
 
@@ -128,11 +131,14 @@ void entity_task(const File& f, pugi::xml_node n, TaskRec& t, const char* field,
 }  // namespace
 
 bool is_task_type(const std::string& type) {
-  static const char* const kTypes[] = {
-      "PointSearchTask",      "LineSearchTask",       "AreaSearchTask", "LoiterTask",       "MustFlyTask",
-      "AngledAreaSearchTask", "ImpactPointSearchTask", "ImpactLineSearchTask", "PatternSearchTask",
-      "WatchTask",            "MultiVehicleWatchTask", "EscortTask",     "BlockadeTask",     "CordonTask",
-      "CommRelayTask",        "RendezvousTask"};
+  static const char* const kTypes[] = {"PointSearchTask",       "LineSearchTask",
+                                       "AreaSearchTask",        "LoiterTask",
+                                       "MustFlyTask",           "AngledAreaSearchTask",
+                                       "ImpactPointSearchTask", "ImpactLineSearchTask",
+                                       "PatternSearchTask",     "WatchTask",
+                                       "MultiVehicleWatchTask", "EscortTask",
+                                       "BlockadeTask",          "CordonTask",
+                                       "CommRelayTask",         "RendezvousTask"};
   for (const char* t : kTypes)
     if (type == t) return true;
   return false;
@@ -140,7 +146,8 @@ bool is_task_type(const std::string& type) {
 
 const char* supported_task_types() {
   return "PointSearchTask, LineSearchTask, AreaSearchTask, LoiterTask, MustFlyTask, AngledAreaSearchTask, "
-         "ImpactPointSearchTask, ImpactLineSearchTask, PatternSearchTask, WatchTask, MultiVehicleWatchTask, EscortTask, "
+         "ImpactPointSearchTask, ImpactLineSearchTask, PatternSearchTask, WatchTask, MultiVehicleWatchTask, "
+         "EscortTask, "
          "BlockadeTask, CordonTask, CommRelayTask, RendezvousTask";
 }
 
@@ -173,16 +180,18 @@ TaskRec read_task(const File& f, pugi::xml_node n, std::vector<std::string>& war
     t.area_ref = required_ref(f, n, "SearchAreaID");
     const double angle = optional_value(f, n, "SweepAngle").value_or(0);
     if (angle != 0 || has_object(n, "StartPoint")) {
-      t.simplification = fmt::format("its SweepAngle ({} degrees) and StartPoint are not followed: the area is swept "
-                                     "like an AreaSearchTask",
-                                     angle);
+      t.simplification = fmt::format(
+          "its SweepAngle ({} degrees) and StartPoint are not followed: the area is swept "
+          "like an AreaSearchTask",
+          angle);
     }
   } else if (ty == "PatternSearchTask") {
     // UxAS: SearchLocationID 0 means the SearchLocation field.
     t.kind = TaskKind::Area;
     t.point_ref = optional_ref(f, n, "SearchLocationID");
     if (!t.point_ref) {
-      if (!has_object(n, "SearchLocation")) f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
+      if (!has_object(n, "SearchLocation"))
+        f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
       t.points.push_back(location_field(f, n, "SearchLocation").at);
     }
     t.pattern = f.text(n, "Pattern");
@@ -191,13 +200,16 @@ TaskRec read_task(const File& f, pugi::xml_node n, std::vector<std::string>& war
       f.fail(f.require(n, "Pattern"), fmt::format("expected Spiral, Sector or Sweep, got \"{}\"", t.pattern));
     }
     t.pattern_extent = optional_value(f, n, "Extent").value_or(0);
-    if (*t.pattern_extent < 0) f.fail(f.require(n, "Extent"), fmt::format("expected a value of at least 0, got {}", *t.pattern_extent));
+    if (*t.pattern_extent < 0)
+      f.fail(f.require(n, "Extent"), fmt::format("expected a value of at least 0, got {}", *t.pattern_extent));
   } else if (ty == "WatchTask" || ty == "MultiVehicleWatchTask") {
-    entity_task(f, n, t, "WatchedEntityID", "the watched entity may move; UxAS then circles over it until the next request");
+    entity_task(f, n, t, "WatchedEntityID",
+                "the watched entity may move; UxAS then circles over it until the next request");
     t.number_vehicles = f.optional_integer(n, "NumberVehicles").value_or(1);
   } else if (ty == "EscortTask") {
-    entity_task(f, n, t, "SupportedEntityID",
-                "the escorted entity moves; UxAS then keeps StandoffDistance ahead of it (behind if negative) along its route");
+    entity_task(
+        f, n, t, "SupportedEntityID",
+        "the escorted entity moves; UxAS then keeps StandoffDistance ahead of it (behind if negative) along its route");
     t.standoff = optional_value(f, n, "StandoffDistance").value_or(0);
   } else if (ty == "BlockadeTask") {
     entity_task(f, n, t, "BlockedEntityID",
@@ -208,8 +220,9 @@ TaskRec read_task(const File& f, pugi::xml_node n, std::vector<std::string>& war
     t.kind = TaskKind::Point;
     t.points.push_back(location_field(f, n, "CordonLocation").at);
     t.duration = 0;
-    t.simplification = "UxAS sends vehicles to the road exits StandoffDistance around the CordonLocation, found on its "
-                       "road map; spaplan plans one visit to the CordonLocation";
+    t.simplification =
+        "UxAS sends vehicles to the road exits StandoffDistance around the CordonLocation, found on its "
+        "road map; spaplan plans one visit to the CordonLocation";
   } else if (ty == "CommRelayTask") {
     entity_task(f, n, t, "SupportedEntityID",
                 "the supported entity may move; UxAS then keeps the relay half way between it and the tower");
@@ -226,9 +239,10 @@ TaskRec read_task(const File& f, pugi::xml_node n, std::vector<std::string>& war
     } else {
       t.points.push_back(location_field(f, n, "Location").at);
     }
-    t.simplification = fmt::format("UxAS makes its {} participants arrive together, each at its own PlanningPosition; "
-                                   "spaplan plans one visit to the first position",
-                                   f.optional_integer(n, "NumberOfParticipants").value_or(0));
+    t.simplification = fmt::format(
+        "UxAS makes its {} participants arrive together, each at its own PlanningPosition; "
+        "spaplan plans one visit to the first position",
+        f.optional_integer(n, "NumberOfParticipants").value_or(0));
   }
   if (f.text(n, "Required") == "false") {
     warnings.push_back(fmt::format("task {} ({}) has Required false; it is planned like every other task",
@@ -278,9 +292,10 @@ const EntityPos& entity(long long task, const TaskRec& t, long long id, const st
                         const char* field) {
   auto it = entities.find(id);
   if (it == entities.end()) {
-    throw InputError(t.where, fmt::format("{} {}: its {} is {}, but no entity state (AirVehicleState, EntityState, ...) has "
-                                          "ID {}",
-                                          t.type, task, field, id, id));
+    throw InputError(t.where,
+                     fmt::format("{} {}: its {} is {}, but no entity state (AirVehicleState, EntityState, ...) has "
+                                 "ID {}",
+                                 t.type, task, field, id, id));
   }
   return it->second;
 }
@@ -292,25 +307,28 @@ void resolve_task(long long id, TaskRec& t, const Interests& in, const std::map<
   if (t.point_ref) {
     auto it = in.points.find(*t.point_ref);
     if (it == in.points.end()) {
-      throw InputError(t.where, fmt::format("{} {}: SearchLocationID {} names no PointOfInterest (no PointOfInterest has "
-                                            "PointID {})",
-                                            t.type, id, *t.point_ref, *t.point_ref));
+      throw InputError(t.where,
+                       fmt::format("{} {}: SearchLocationID {} names no PointOfInterest (no PointOfInterest has "
+                                   "PointID {})",
+                                   t.type, id, *t.point_ref, *t.point_ref));
     }
     t.points.assign(1, it->second.second.at);
   }
   if (t.line_ref) {
     auto it = in.lines.find(*t.line_ref);
     if (it == in.lines.end()) {
-      throw InputError(t.where, fmt::format("{} {}: LineID {} names no LineOfInterest (no LineOfInterest has LineID {})",
-                                            t.type, id, *t.line_ref, *t.line_ref));
+      throw InputError(
+          t.where, fmt::format("{} {}: LineID {} names no LineOfInterest (no LineOfInterest has LineID {})", t.type, id,
+                               *t.line_ref, *t.line_ref));
     }
     t.points = it->second.second;
   }
   if (t.area_ref) {
     auto it = in.areas.find(*t.area_ref);
     if (it == in.areas.end()) {
-      throw InputError(t.where, fmt::format("{} {}: SearchAreaID {} names no AreaOfInterest (no AreaOfInterest has AreaID {})",
-                                            t.type, id, *t.area_ref, *t.area_ref));
+      throw InputError(t.where,
+                       fmt::format("{} {}: SearchAreaID {} names no AreaOfInterest (no AreaOfInterest has AreaID {})",
+                                   t.type, id, *t.area_ref, *t.area_ref));
     }
     t.area = it->second.second;
   }
@@ -322,9 +340,10 @@ void resolve_task(long long id, TaskRec& t, const Interests& in, const std::map<
     t.area.centre = t.points.front();
     t.area.radius = *t.pattern_extent + 0.55 * swath;
     t.points.clear();
-    warnings.push_back(fmt::format("PatternSearchTask {} ({}): its {} pattern is planned as a sweep of the disc of radius "
-                                   "{:.0f} m (Extent {} m + 0.55 swath) around its point",
-                                   id, t.where, t.pattern, t.area.radius, *t.pattern_extent));
+    warnings.push_back(
+        fmt::format("PatternSearchTask {} ({}): its {} pattern is planned as a sweep of the disc of radius "
+                    "{:.0f} m (Extent {} m + 0.55 swath) around its point",
+                    id, t.where, t.pattern, t.area.radius, *t.pattern_extent));
   }
   if (t.entity_ref) {
     const char* field = t.type == "EscortTask" || t.type == "CommRelayTask" ? "SupportedEntityID"
@@ -338,16 +357,17 @@ void resolve_task(long long id, TaskRec& t, const Interests& in, const std::map<
       at = {(at.lat + tower.position.at.lat) / 2, (at.lon + tower.position.at.lon) / 2};
     }
     t.points.assign(1, at);
-    warnings.push_back(fmt::format("{} {} ({}): planned as a visit to entity {}'s position at import ({:.6f}, {:.6f}{}) "
-                                   "with no duration: {}",
-                                   t.type, id, t.where, *t.entity_ref, at.lat, at.lon,
-                                   t.type == "EscortTask" && t.standoff != 0 ? fmt::format(", {} m along its heading", t.standoff)
-                                   : t.tower_ref ? fmt::format(", half way to tower {}", *t.tower_ref)
-                                                 : std::string(),
-                                   t.simplification));
+    warnings.push_back(
+        fmt::format("{} {} ({}): planned as a visit to entity {}'s position at import ({:.6f}, {:.6f}{}) "
+                    "with no duration: {}",
+                    t.type, id, t.where, *t.entity_ref, at.lat, at.lon,
+                    t.type == "EscortTask" && t.standoff != 0 ? fmt::format(", {} m along its heading", t.standoff)
+                    : t.tower_ref                             ? fmt::format(", half way to tower {}", *t.tower_ref)
+                                                              : std::string(),
+                    t.simplification));
     if (t.number_vehicles > 1) {
-      warnings.push_back(fmt::format("{} {}: UxAS plans {} vehicles for it (NumberVehicles); spaplan plans one", t.type, id,
-                                     t.number_vehicles));
+      warnings.push_back(fmt::format("{} {}: UxAS plans {} vehicles for it (NumberVehicles); spaplan plans one", t.type,
+                                     id, t.number_vehicles));
     }
   } else if (!t.simplification.empty()) {
     warnings.push_back(fmt::format("{} {} ({}): {}", t.type, id, t.where, t.simplification));

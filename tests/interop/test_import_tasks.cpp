@@ -47,7 +47,8 @@ mission::Point local(const mission::Scenario& s, double lat, double lon) {
 // TaskRelationships is `relationships`.
 void write_minimal(const TempDir& d, const std::string& relationships) {
   d.write("AirVehicleConfiguration_V1.xml",
-          "<AirVehicleConfiguration Series=\"CMASI\"><ID>1</ID><NominalSpeed>20</NominalSpeed></AirVehicleConfiguration>\n");
+          "<AirVehicleConfiguration "
+          "Series=\"CMASI\"><ID>1</ID><NominalSpeed>20</NominalSpeed></AirVehicleConfiguration>\n");
   d.write("AirVehicleState_V1.xml", R"(<AirVehicleState Series="CMASI"><ID>1</ID>
   <Location><Location3D Series="CMASI"><Latitude>45.0</Latitude><Longitude>-121.0</Longitude></Location3D></Location>
 </AirVehicleState>
@@ -56,9 +57,11 @@ void write_minimal(const TempDir& d, const std::string& relationships) {
   <SearchLocation><Location3D Series="CMASI"><Latitude>45.01</Latitude><Longitude>-121.0</Longitude></Location3D></SearchLocation>
 </PointSearchTask>
 )");
-  d.write("Request.xml", "<AutomationRequest Series=\"CMASI\"><EntityList><int64>1</int64></EntityList>\n"
-                         "  <TaskList><int64>7</int64></TaskList>\n"
-                         "  <TaskRelationships>" + relationships + "</TaskRelationships>\n</AutomationRequest>\n");
+  d.write("Request.xml",
+          "<AutomationRequest Series=\"CMASI\"><EntityList><int64>1</int64></EntityList>\n"
+          "  <TaskList><int64>7</int64></TaskList>\n"
+          "  <TaskRelationships>" +
+              relationships + "</TaskRelationships>\n</AutomationRequest>\n");
 }
 
 const char* kCfgCumulative = R"(<UxAS FormatVersion="1.0" EntityID="100">
@@ -175,8 +178,8 @@ TEST_CASE("tasks naming undefined points, lines, areas or entities are errors", 
   TempDir w;
   w.copy_from("99_Tasks-WatchTask");
   w.remove("MessagesToSend/AirVehicleState_V103.xml");
-  CHECK(error_of(w.file("MessagesToSend")).find("MultiVehicleWatchTask 100: its WatchedEntityID is 103, but no entity state") !=
-        std::string::npos);
+  CHECK(error_of(w.file("MessagesToSend"))
+            .find("MultiVehicleWatchTask 100: its WatchedEntityID is 103, but no entity state") != std::string::npos);
 }
 
 TEST_CASE("several requests: the cfg's last one, --request, or an error", "[interop][import][openuxas]") {
@@ -188,7 +191,8 @@ TEST_CASE("several requests: the cfg's last one, --request, or an error", "[inte
   o.request = "AutomationRequest_PointSearch.xml";
   CHECK(interop::import_uxas(messages("99_Tasks-BlockadeTask"), o).scenario.tasks[0].id == "200");
   o.request = "Nope.xml";
-  CHECK(error_of(messages("99_Tasks-BlockadeTask"), o).find("--request Nope.xml: no automation request") != std::string::npos);
+  CHECK(error_of(messages("99_Tasks-BlockadeTask"), o).find("--request Nope.xml: no automation request") !=
+        std::string::npos);
   // Without the cfg nothing says which one UxAS plans last.
   interop::ImportOptions none;
   none.uxas_cfg = "none";
@@ -222,14 +226,16 @@ TEST_CASE("the UxAS cfg: found beside the folder, given, or none", "[interop][im
     REQUIRE(r.node_limit.has_value());
     CHECK(*r.node_limit == 0);  // UxAS's default
     o.uxas_cfg = "none";
-    CHECK(interop::import_uxas(messages("06_AutomationDiagram"), o).scenario.objective == mission::CostKind::Cumulative);
+    CHECK(interop::import_uxas(messages("06_AutomationDiagram"), o).scenario.objective ==
+          mission::CostKind::Cumulative);
   }
   SECTION("bad cfg files are located errors") {
     d.write("cfg_bad.xml", R"(<UxAS>
   <Service Type="AssignmentTreeBranchBoundService" NumberNodesMaximum="many"/>
 </UxAS>)");
-    CHECK(error_of(d.str()) == d.str() + "/cfg_bad.xml:2:3: UxAS/Service[@Type=\"AssignmentTreeBranchBoundService\"]: "
-                                         "NumberNodesMaximum: expected an integer, got \"many\"");
+    CHECK(error_of(d.str()) == d.str() +
+                                   "/cfg_bad.xml:2:3: UxAS/Service[@Type=\"AssignmentTreeBranchBoundService\"]: "
+                                   "NumberNodesMaximum: expected an integer, got \"many\"");
     interop::ImportOptions o;
     o.uxas_cfg = d.file("PointSearchTask_7.xml");
     CHECK(error_of(d.str(), o).find("expected a UxAS configuration file") != std::string::npos);
