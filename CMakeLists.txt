@@ -63,6 +63,7 @@ add_subdirectory(schedule)
 add_subdirectory(bnb)
 add_subdirectory(interop)
 add_subdirectory(render)
+add_subdirectory(flight)
 add_subdirectory(solvers)
 add_subdirectory(formulation)
 # Always: the CLI's `bench` and `generate` use its library; its Google

@@ -26,6 +26,7 @@ add_library(spaplan_interop
   src/planar.cpp
   src/uxas_import.cpp
   src/lmcp.cpp
+  src/amase.cpp
 )
 add_library(spaplan::interop ALIAS spaplan_interop)
 target_include_directories(spaplan_interop PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

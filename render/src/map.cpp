@@ -207,6 +207,8 @@ std::string render_svg_map(const schedule::Problem& p, const schedule::Plan& pla
     for (const auto& q : z.polygon) box.add(q);
   for (const auto& vp : plan.vehicles)
     for (const auto& w : vp.waypoints) box.add(w.x, w.y);
+  for (const auto& tr : o.tracks)
+    for (const auto& q : tr.points) box.add(q);
   if (box.empty()) box.add(0, 0);
   double ww = box.x1 - box.x0, wh = box.y1 - box.y0;
   const double big = std::max({ww, wh, 1.0});
@@ -401,6 +403,20 @@ std::string render_svg_map(const schedule::Problem& p, const schedule::Plan& pla
                                                         {"stroke-opacity", "0.9"}}));
   }
   w.close();
+  // --- flown tracks (MapOptions::tracks): thin dashed lines over the routes
+  if (!o.tracks.empty()) {
+    w.open("g", {{"id", "tracks"}, {"fill", "none"}, {"stroke-linejoin", "round"}});
+    for (const auto& tr : o.tracks) {
+      if (tr.points.size() < 2) continue;
+      w.leaf("path", {{"class", "flown"},
+                      {"data-vehicle", tr.vehicle},
+                      {"d", detail::path_d(to_px(f, tr.points))},
+                      {"stroke", vehicle_colour(std::max(0, m.vehicle_index(tr.vehicle)))},
+                      {"stroke-width", "1.2"},
+                      {"stroke-dasharray", "5 3"}});
+    }
+    w.close();
+  }
   if (o.arrows) {
     w.open("g", {{"id", "arrows"}});
     for (const auto& vp : plan.vehicles) {

@@ -11,6 +11,12 @@
 
 namespace spaplan::render {
 
+// A path actually flown (for example recorded in AMASE), drawn over the plan.
+struct Track {
+  std::string vehicle;                 // plan vehicle id (its colour)
+  std::vector<mission::Point> points;  // in the plan's metres
+};
+
 struct MapOptions {
   double width = 1000;      // px, whole picture (plot plus legend panel)
   double max_height = 900;  // px, the plot is scaled down to fit
@@ -18,6 +24,7 @@ struct MapOptions {
   bool scale_bar = true;
   bool north_arrow = true;
   bool arrows = true;  // direction arrows on travel legs
+  std::vector<Track> tracks;  // flown paths, dashed over the planned routes
 };
 
 struct GanttOptions {

@@ -1,0 +1,126 @@
+// `amase-scenario` (a plan's MissionCommands into an AMASE scenario) and
+// `flown-check` (an AMASE record against the plan). docs/uxas.md.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "common.hpp"
+#include "spaplan/flight/check.hpp"
+#include "spaplan/interop/amase.hpp"
+#include "spaplan/render/render.hpp"
+
+namespace spaplan::app {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw mission::InputError(path, "cannot read the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct ScenarioArgs {
+  std::string scenario, response, output;
+  double duration = 0;
+  double command_time = -1;
+  std::string holds = "release";
+};
+
+int run_amase_scenario(const ScenarioArgs& a) {
+  interop::AmaseScenarioOptions o;
+  o.duration = a.duration;
+  o.command_time = a.command_time;
+  o.holds = a.holds == "duration" ? interop::AmaseScenarioOptions::Holds::Duration
+                                  : interop::AmaseScenarioOptions::Holds::Release;
+  const interop::AmaseScenario s =
+      interop::amase_scenario_with_commands(read_text(a.scenario), a.scenario, read_text(a.response), a.response, o);
+  write_file_atomic(a.output, s.xml);
+  std::cerr << fmt::format("{}: {} MissionCommand(s) at simulation time {:.3f} s", a.output, s.vehicles.size(),
+                           s.command_time);
+  if (s.releases > 0) std::cerr << fmt::format("; {} release(s) ending holds at their planned times", s.releases);
+  if (s.loiters_rewritten > 0)
+    std::cerr << fmt::format("; {} LoiterAction Duration(s) in seconds, as AMASE reads them", s.loiters_rewritten);
+  std::cerr << "\n";
+  return kOk;
+}
+
+struct CheckArgs {
+  std::string scenario, plan, record, dot, travel, svg;
+  double tolerance = 5;
+  double capture = -1;
+  double offset = -1;
+};
+
+int run_flown_check(const CheckArgs& a) {
+  mission::Scenario s = load_scenario(a.scenario);
+  const schedule::Plan plan = schedule::read_plan_file(a.plan);
+  set_travel(s, a.travel);
+  const interop::LocalFrame frame = interop::LocalFrame::of(s);
+  mission::Mission m(std::move(s));
+  const auto dot = a.dot.empty() ? m.scenario().dot
+                   : a.dot == "assignment" ? mission::DotSemantics::Assignment
+                                           : mission::DotSemantics::Completion;
+  const schedule::Problem p = schedule::bind(m, plan.objective, dot);
+  const interop::AmaseRecord record = interop::read_amase_record(a.record);
+  flight::CheckOptions o;
+  o.sync_tolerance = a.tolerance;
+  o.capture_radius = a.capture;
+  if (a.offset >= 0) o.time_offset = a.offset;
+  const flight::FlightReport r = flight::check_flight(p, plan, frame, record, o);
+  std::cout << flight::format_report(r, o);
+  if (!a.svg.empty()) {
+    render::MapOptions mo;
+    mo.tracks = flight::flown_tracks(plan, frame, record, r.time_offset);
+    write_file_atomic(a.svg, render::render_svg_map(p, plan, mo));
+  }
+  return r.ok() ? kOk : kVerifyFailed;
+}
+
+}  // namespace
+
+void add_amase_commands(CLI::App& app, Runner& run) {
+  auto* sc = app.add_subcommand("amase-scenario", "Put a plan's MissionCommands into an AMASE scenario as events");
+  auto s = std::make_shared<ScenarioArgs>();
+  sc->add_option("SCENARIO", s->scenario, "AMASE scenario (XML)")->required();
+  sc->add_option("RESPONSE", s->response, "AutomationResponse (LMCP XML, as `solve --lmcp` writes)")->required();
+  sc->add_option("-o,--output", s->output, "Write the scenario here")->required();
+  sc->add_option("--duration", s->duration, "Set ScenarioDuration, s (default: keep)")->check(CLI::NonNegativeNumber);
+  sc->add_option("--command-time", s->command_time,
+                 "Simulation time of the commands, s (default: that of the scenario's last event)")
+      ->check(CLI::NonNegativeNumber);
+  sc->add_option("--holds", s->holds,
+                 "How holds end: at their planned time (the command re-sent then) or after the LoiterAction "
+                 "Duration counted by AMASE")
+      ->check(CLI::IsMember({"release", "duration"}))
+      ->capture_default_str();
+  sc->callback([&run, s] { run = [s] { return run_amase_scenario(*s); }; });
+
+  auto* fc = app.add_subcommand("flown-check",
+                                "Check an AMASE record against the plan: order, start times, synchronized starts "
+                                "(exit 0 kept, 1 broken)");
+  auto c = std::make_shared<CheckArgs>();
+  fc->add_option("SCENARIO", c->scenario, "Scenario file or UxAS folder the plan was made for")->required();
+  fc->add_option("PLAN", c->plan, "Plan file (JSON)")->required();
+  fc->add_option("RECORD", c->record, "AMASE record (the XML its --output or ScenarioOutput saves)")->required();
+  fc->add_option("--tolerance", c->tolerance, "Largest spread of synchronized starts, s")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  fc->add_option("--capture-radius", c->capture, "Distance that counts as reaching an entry point, m (default: "
+                                                 "2 turn radii + 25 m)")
+      ->check(CLI::NonNegativeNumber);
+  fc->add_option("--time-offset", c->offset,
+                 "Simulation time of the plan's time 0, s (default: the record's first MissionCommand)")
+      ->check(CLI::NonNegativeNumber);
+  fc->add_option("--svg", c->svg, "Write a map of the plan with the flown tracks (SVG) here");
+  fc->add_option("--dot", c->dot, "Meaning of `.` (default: the scenario's)")
+      ->check(CLI::IsMember({"completion", "assignment"}));
+  fc->add_option("--travel", c->travel, "Travel model the plan was made with (default: the scenario's)")
+      ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
+  fc->callback([&run, c] { run = [c] { return run_flown_check(*c); }; });
+}
+
+}  // namespace spaplan::app

@@ -1,0 +1,34 @@
+# Plans flown in AMASE (docs/uxas.md): builds AMASE from an OpenAMASE tree
+# with the JDK, then plans each UxAS example with spaplan, flies the plan
+# headless and checks the flight (`spaplan flown-check`). Label `amase`.
+# Skipped (exit 77) without an AMASE tree, a JDK or the example scenarios.
+set(SPAPLAN_AMASE_DIR "$ENV{SPAPLAN_AMASE_DIR}" CACHE PATH "OpenAMASE tree (default ../shared/amase)")
+if(NOT SPAPLAN_AMASE_DIR)
+  set(SPAPLAN_AMASE_DIR ${PROJECT_SOURCE_DIR}/../shared/amase)
+endif()
+set(SPAPLAN_UXAS_RUNS "$ENV{SPAPLAN_UXAS_RUNS}" CACHE PATH "AMASE scenarios of the UxAS examples (default ../shared/uxas-runs)")
+if(NOT SPAPLAN_UXAS_RUNS)
+  set(SPAPLAN_UXAS_RUNS ${PROJECT_SOURCE_DIR}/../shared/uxas-runs)
+endif()
+set(AMASE_BUILD ${CMAKE_CURRENT_BINARY_DIR}/amase)
+
+add_test(NAME amase.build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-amase.sh ${SPAPLAN_AMASE_DIR} ${AMASE_BUILD})
+set_tests_properties(amase.build PROPERTIES SKIP_RETURN_CODE 77 LABELS amase TIMEOUT 600 RUN_SERIAL TRUE)
+
+# name, example folder, extra fly.sh arguments. The messages come from the
+# repository's copies (scenarios/uxas), the AMASE scenarios from
+# SPAPLAN_UXAS_RUNS. Left out: assign-tasks (8800 s of flight).
+function(spaplan_amase_test name example)
+  add_test(NAME amase.fly.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fly.sh $<TARGET_FILE:spaplan> ${AMASE_BUILD}
+                   ${PROJECT_SOURCE_DIR}/scenarios/uxas/${example} ${SPAPLAN_UXAS_RUNS}/${example}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${ARGN})
+  set_tests_properties(amase.fly.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS amase DEPENDS amase.build TIMEOUT 300)
+endfunction()
+foreach(example firefight heatmap-temporal temporal-test-1 temporal-test-2 temporal-test-3 temporal-test-4
+        waterway-search)
+  spaplan_amase_test(${example} ${example})
+endforeach()
+# Holds ended by AMASE's own LoiterAction countdown, and a plan with turns.
+spaplan_amase_test(firefight-duration firefight --holds duration)
+spaplan_amase_test(heatmap-temporal-dubins heatmap-temporal -- --travel dubins)

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Plans a UxAS example with spaplan, flies the plan in AMASE (headless,
+# faster than real time, for a bounded simulated time) and checks the flight
+# against the plan with `spaplan flown-check`. docs/uxas.md.
+#
+#   fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [--plan-from file|serve]
+#          [--holds release|duration] [--margin S] [-- SOLVE_OPTIONS...]
+#
+# AMASE_BUILD is the output folder of build-amase.sh; RUNS_DIR holds the
+# example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
+# from `spaplan solve` (--plan-from file, the default); `serve` is for the
+# live LMCP link and reports skipped until `spaplan serve` exists. Exit: 0
+# the flight keeps the plan, 1 it does not, 77 skipped (no AMASE build, JDK
+# or example), 2 bad arguments, other: a step failed.
+set -euo pipefail
+[ $# -ge 5 ] || { echo "usage: fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [options] [-- solve options]"; exit 2; }
+spaplan=$1 build=$2 messages=$3 runs=$4 work=$5
+shift 5
+plan_from=file holds=release margin=120
+solve_args=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --plan-from) plan_from=$2; shift 2 ;;
+    --holds) holds=$2; shift 2 ;;
+    --margin) margin=$2; shift 2 ;;
+    --) shift; solve_args=("$@"); break ;;
+    *) echo "fly.sh: unknown option $1"; exit 2 ;;
+  esac
+done
+[ -f "$build/classes/SpaplanAmaseRun.class" ] || { echo "skipped: no AMASE build in $build (build-amase.sh)"; exit 77; }
+command -v java >/dev/null || { echo "skipped: no java"; exit 77; }
+[ -d "$messages" ] || { echo "skipped: no UxAS messages folder $messages"; exit 77; }
+scenario=$(find "$runs" -maxdepth 1 -name '*.xml' ! -iname '*cfg*' 2>/dev/null | LC_ALL=C sort | head -1)
+[ -n "$scenario" ] || { echo "skipped: no AMASE scenario in $runs"; exit 77; }
+mkdir -p "$work"
+cd "$work"
+
+case $plan_from in
+  file)
+    "$spaplan" solve "$messages" -q --deterministic -o plan.json --lmcp response.xml "${solve_args[@]}"
+    ;;
+  serve)
+    # The live link (spaplan serve connected to AMASE's TcpServer, which
+    # SpaplanAmaseRun opens with --port 0) is built separately.
+    "$spaplan" serve --help >/dev/null 2>&1 || { echo "skipped: this spaplan has no serve command"; exit 77; }
+    echo "skipped: the serve leg of fly.sh is not written yet"; exit 77
+    ;;
+  *) echo "fly.sh: --plan-from expects file or serve"; exit 2 ;;
+esac
+
+# Fly until the last planned completion plus a margin.
+completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' plan.json | sort -g | tail -1)
+duration=$(awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }')
+"$spaplan" amase-scenario "$scenario" response.xml -o scenario.xml --duration "$duration" --holds "$holds"
+cp=$build/classes:$(cat "$build/classpath.txt")
+java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario scenario.xml --output record.xml \
+  --duration "$duration" --work . >amase.log 2>&1 || { cat amase.log; echo "error: AMASE failed"; exit 3; }
+tail -1 amase.log
+# The check binds the plan with the travel model it was made with.
+check_args=()
+for ((i = 0; i < ${#solve_args[@]}; i++)); do
+  [ "${solve_args[i]}" = --travel ] && check_args+=(--travel "${solve_args[i + 1]}")
+done
+"$spaplan" flown-check "$messages" plan.json record.xml --svg flown.svg "${check_args[@]}"
