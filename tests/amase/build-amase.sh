@@ -16,11 +16,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 dir=${1:?usage: build-amase.sh AMASE_DIR OUT}
 out=${2:?usage: build-amase.sh AMASE_DIR OUT}
 [ -d "$dir/OpenAMASE/src" ] && dir="$dir/OpenAMASE"
+# A skipped build leaves no classes behind, so the flights skip too.
+skip() { rm -rf "$out/classes" "$out/stamp"; echo "skipped: $1"; exit 77; }
 if [ ! -d "$dir/src/Amase" ] || [ ! -d "$dir/src/Core" ] || [ ! -f "$dir/lib/lmcplib.jar" ]; then
-  echo "skipped: no OpenAMASE tree at $dir (set SPAPLAN_AMASE_DIR)"; exit 77
+  skip "no OpenAMASE tree at $dir (set SPAPLAN_AMASE_DIR)"
 fi
 if ! command -v javac >/dev/null || ! command -v java >/dev/null; then
-  echo "skipped: no JDK (javac) found; scripts/bootstrap --amase installs openjdk-17-jdk-headless"; exit 77
+  skip "no JDK (javac) found; scripts/bootstrap --amase installs openjdk-17-jdk-headless"
 fi
 mkdir -p "$out"
 list="$out/sources.txt"

@@ -14,7 +14,9 @@
 # or example), 2 bad arguments, other: a step failed.
 set -euo pipefail
 [ $# -ge 5 ] || { echo "usage: fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [options] [-- solve options]"; exit 2; }
-spaplan=$1 build=$2 messages=$3 runs=$4 work=$5
+# Absolute paths: the steps run inside WORK.
+abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
+spaplan=$(abs "$1") build=$(abs "$2") messages=$(abs "$3") runs=$(abs "$4") work=$(abs "$5")
 shift 5
 plan_from=file holds=release margin=120
 solve_args=()

@@ -2,3 +2,33 @@ find_package(pugixml REQUIRED)
 spaplan_add_test(test_flight
   SOURCES test_flight.cpp test_amase_files.cpp
   LIBS spaplan::flight spaplan::interop spaplan::bnb pugixml::pugixml)
+
+# The command line: the thinned AMASE record of temporal-test-3 against its
+# plan, and bad input (exit 2, a located message).
+set(FLIGHT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(FLIGHT_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${FLIGHT_WORK})
+function(spaplan_flight_cli_test name)
+  cmake_parse_arguments(T "" "EXIT;ERR_HAS;OUT_HAS" "ARGS" ${ARGN})
+  string(REPLACE ";" "\\;" args "${T_ARGS}")
+  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${FLIGHT_WORK})
+  if(DEFINED T_ERR_HAS)
+    list(APPEND defs "-DERR_HAS=${T_ERR_HAS}")
+  endif()
+  if(DEFINED T_OUT_HAS)
+    list(APPEND defs "-DOUT_HAS=${T_OUT_HAS}")
+  endif()
+  add_test(NAME cli.flight.${name}
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/interop/check_cli.cmake)
+endfunction()
+spaplan_flight_cli_test(check_sample EXIT 0
+  ARGS flown-check ${PROJECT_SOURCE_DIR}/scenarios/uxas/temporal-test-3 ${FLIGHT_DATA}/temporal-test-3-plan.json
+       ${FLIGHT_DATA}/temporal-test-3-record.xml --svg sample-flown.svg
+  OUT_HAS "flight keeps the plan")
+spaplan_flight_cli_test(check_no_record EXIT 2
+  ARGS flown-check ${PROJECT_SOURCE_DIR}/scenarios/uxas/temporal-test-3 ${FLIGHT_DATA}/temporal-test-3-plan.json
+       no-such-record.xml
+  ERR_HAS "no-such-record.xml: cannot read")
+spaplan_flight_cli_test(scenario_bad_response EXIT 2
+  ARGS amase-scenario ${FLIGHT_DATA}/temporal-test-3-record.xml ${FLIGHT_DATA}/temporal-test-3-plan.json -o out.xml
+  ERR_HAS "malformed XML")
