@@ -146,7 +146,14 @@ public class SpaplanAmaseRun {
         double publishRate = positive(a, "--publish-rate", 2);
         int port = -1;
         if (a.containsKey("--port")) {
-            port = Integer.parseInt(a.get("--port"));
+            try {
+                port = Integer.parseInt(a.get("--port"));
+            } catch (NumberFormatException e) {
+                usage("--port expects a port number, got \"" + a.get("--port") + "\"");
+            }
+            if (port < 0 || port > 65535) {
+                usage("--port expects 0..65535, got " + port);
+            }
             if (port == 0) {
                 port = freePort();
             }
