@@ -716,6 +716,11 @@ std::string render_svg_map(const schedule::Problem& p, const schedule::Plan& pla
                         {"stroke-width", "2.2"}});
       entry("S: synchronized start");
     }
+    if (!o.tracks.empty()) {
+      w.leaf("line", {{"x1", num(x)}, {"y1", num(y - 4)}, {"x2", num(x + 26)}, {"y2", num(y - 4)},
+                      {"stroke", "#000000"}, {"stroke-width", "1.2"}, {"stroke-dasharray", "5 3"}});
+      entry("flown (recorded)");
+    }
     w.close();
   }
   return w.finish();
