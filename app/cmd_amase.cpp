@@ -36,8 +36,10 @@ int run_amase_scenario(const ScenarioArgs& a) {
   o.command_time = a.command_time;
   o.holds = a.holds == "duration" ? interop::AmaseScenarioOptions::Holds::Duration
                                   : interop::AmaseScenarioOptions::Holds::Release;
-  const interop::AmaseScenario s =
-      interop::amase_scenario_with_commands(read_text(a.scenario), a.scenario, read_text(a.response), a.response, o);
+  // Read in order, so a missing scenario is reported before the response.
+  const std::string scenario = read_text(a.scenario);
+  const std::string response = read_text(a.response);
+  const interop::AmaseScenario s = interop::amase_scenario_with_commands(scenario, a.scenario, response, a.response, o);
   write_file_atomic(a.output, s.xml);
   std::cerr << fmt::format("{}: {} MissionCommand(s) at simulation time {:.3f} s", a.output, s.vehicles.size(),
                            s.command_time);

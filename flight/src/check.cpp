@@ -266,7 +266,12 @@ std::string format_report(const FlightReport& r, const CheckOptions& o) {
   }
   for (const std::string& n : r.notes) out += "note: " + n + "\n";
   for (const std::string& pr : r.problems) out += "problem: " + pr + "\n";
-  out += r.ok() ? "flight keeps the plan\n" : fmt::format("flight breaks the plan ({} problems)\n", r.problems.size());
+  // Only what was checked: order, holds ended, synchronized starts; the
+  // start differences above are measured, not judged.
+  out += r.ok() ? fmt::format("check passed: every objective reached in the planned order, every hold ended, "
+                              "synchronized starts within {:.1f} s\n",
+                              o.sync_tolerance)
+                : fmt::format("check failed: {} problem{}\n", r.problems.size(), r.problems.size() == 1 ? "" : "s");
   return out;
 }
 

@@ -10,7 +10,7 @@
 # example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
 # from `spaplan solve` (--plan-from file, the default); `serve` is for the
 # live LMCP link and reports skipped until `spaplan serve` exists. Exit: 0
-# the flight keeps the plan, 1 it does not, 77 skipped (no AMASE build, JDK
+# the check passed (flown-check), 1 it failed, 77 skipped (no AMASE build, JDK
 # or example), 2 bad arguments, other: a step failed.
 set -euo pipefail
 [ $# -ge 5 ] || { echo "usage: fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [options] [-- solve options]"; exit 2; }

@@ -24,7 +24,7 @@ endfunction()
 spaplan_flight_cli_test(check_sample EXIT 0
   ARGS flown-check ${PROJECT_SOURCE_DIR}/scenarios/uxas/temporal-test-3 ${FLIGHT_DATA}/temporal-test-3-plan.json
        ${FLIGHT_DATA}/temporal-test-3-record.xml --svg sample-flown.svg
-  OUT_HAS "flight keeps the plan")
+  OUT_HAS "check passed: every objective reached in the planned order")
 spaplan_flight_cli_test(check_no_record EXIT 2
   ARGS flown-check ${PROJECT_SOURCE_DIR}/scenarios/uxas/temporal-test-3 ${FLIGHT_DATA}/temporal-test-3-plan.json
        no-such-record.xml
