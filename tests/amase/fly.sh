@@ -55,8 +55,11 @@ completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' plan.json | sor
 duration=$(awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }')
 "$spaplan" amase-scenario "$scenario" response.xml -o scenario.xml --duration "$duration" --holds "$holds"
 cp=$build/classes:$(cat "$build/classpath.txt")
-java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario scenario.xml --output record.xml \
-  --duration "$duration" --work . >amase.log 2>&1 || { cat amase.log; echo "error: AMASE failed"; exit 3; }
+# A bounded run: the simulated time is bounded above; this bounds the wall
+# clock too (a flight of this length takes a few seconds).
+timeout 240 java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario scenario.xml \
+  --output record.xml --duration "$duration" --work . >amase.log 2>&1 ||
+  { cat amase.log; echo "error: AMASE failed or ran over 240 s"; exit 3; }
 tail -1 amase.log
 # The check binds the plan with the travel model it was made with.
 check_args=()
