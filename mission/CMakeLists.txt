@@ -4,6 +4,7 @@ add_library(spaplan_mission
   src/mission.cpp
   src/geometry.cpp
   src/routing.cpp
+  src/dubins_point.cpp
 )
 add_library(spaplan::mission ALIAS spaplan_mission)
 target_include_directories(spaplan_mission PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -383,10 +383,11 @@ class Headings {
     auto it = map_.find(p);
     return it == map_.end() ? std::nullopt : it->second;
   }
-  std::vector<Point> points() const {
+  // The points with a heading (or, headless = true, those without).
+  std::vector<Point> points(bool headless = false) const {
     std::vector<Point> out;
     for (const auto& [p, y] : map_)
-      if (y) out.push_back(p);
+      if (y.has_value() != headless) out.push_back(p);
     // Sorted, so building is deterministic whatever the hash order.
     std::sort(out.begin(), out.end(), [](Point a, Point b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
     return out;
@@ -432,6 +433,9 @@ std::shared_ptr<const Mission::Router> Mission::Router::build(const Mission& m) 
     }
   }
   const std::vector<Point> arrive = entries.points(), depart = exits.points();
+  // A vehicle with a heading turns to reach a point too: the shortest path
+  // there with the arrival heading free (docs/semantics.md, "Travel").
+  const std::vector<Point> arrive_free = entries.points(true);
   r->dubins.resize(m.vehicle_count());
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const Vehicle& veh = m.vehicle(v);
@@ -441,9 +445,11 @@ std::shared_ptr<const Mission::Router> Mission::Router::build(const Mission& m) 
     if (veh.heading) from.push_back({veh.position, (90 - *veh.heading) * std::numbers::pi / 180});
     for (Point p : depart) from.push_back({p, *exits.at(p)});
     for (const routing::Pose& a : from) {
-      for (Point b : arrive) {
+      for (std::size_t k = 0; k < arrive.size() + arrive_free.size(); ++k) {
+        const bool free = k >= arrive.size();
+        const Point b = free ? arrive_free[k - arrive.size()] : arrive[k];
         if (a.p == b) continue;
-        const routing::Pose to{b, *entries.at(b)};
+        const routing::Pose to{b, free ? routing::free_arrival_yaw(a, b, radius) : *entries.at(b)};
         if (r->dubins[v].count({a.p, b})) continue;  // the start wins over an exit at the same place
         const double length = routing::dubins_length(a, to, radius);
         if (r->visibility) {

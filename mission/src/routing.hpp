@@ -61,6 +61,10 @@ bool have_dubins();  // false when built without OMPL
 double dubins_length(Pose a, Pose b, double radius);
 // Sampled every 10 degrees of turn (straight parts: their ends); a and b included.
 std::vector<Point> dubins_path(Pose a, Pose b, double radius);
+// The arrival yaw of the shortest path from a to the point b when the
+// heading there is free (dubins_point.cpp); the straight-line yaw for a
+// radius of 0.
+double free_arrival_yaw(Pose a, Point b, double radius);
 
 }  // namespace spaplan::mission::routing
 

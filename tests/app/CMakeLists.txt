@@ -56,6 +56,6 @@ set_tests_properties(cli.verify_no_plan_record PROPERTIES DEPENDS cli.solve_no_p
 spaplan_cli_test(solve_alg1_myopic_exact EXIT 0 ARGS solve ${DATA}/alg1-myopic.json --method bnb OUT_REGEX "status optimal")
 # The Dubins bound that assumed the triangle inequality proved 124.0.
 spaplan_cli_test(solve_dubins_through_point EXIT 0 ARGS solve ${DATA}/ef-dubins.json --method exact
-                 OUT_REGEX "status optimal\ncost 105\\.3  lower bound 105\\.3")
+                 OUT_REGEX "status optimal\ncost 120\\.5  lower bound 120\\.5")
 spaplan_cli_test(solve_dubins_greedy_bound EXIT 0 ARGS solve ${DATA}/ef-dubins.json --method greedy
-                 OUT_REGEX "lower bound (10[0-5]\\.[0-9]|[0-9]?[0-9]\\.[0-9]) ")
+                 OUT_REGEX "lower bound (120\\.[0-5]|1[01][0-9]\\.[0-9]|[0-9]?[0-9]\\.[0-9]) ")

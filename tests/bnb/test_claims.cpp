@@ -49,7 +49,9 @@ TEST_CASE("Dubins travel: every bound stays below the optimum when the triangle 
   const auto e = en.solve(p, {}, {});
   REQUIRE(e.status == schedule::Status::Optimal);
   const double opt = e.plan->cost;
-  CHECK(opt == Approx(105.3).margin(0.1));  // through P, as the issue measured
+  // Through P: the issue measured 105.3 when legs to a point flew straight;
+  // since the turn from v1's heading to P counts, 120.5. Direct to L: 124.0.
+  CHECK(opt == Approx(120.5).margin(0.1));
 
   bnb::BnbPlanner bb;
   const auto b = bb.solve(p, {}, {});
