@@ -397,6 +397,12 @@ class Headings {
   std::unordered_map<Point, std::optional<double>, routing::PointHash> map_;
 };
 
+bool clear_of_zones(const routing::Visibility& vis, const std::vector<Point>& path) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!vis.free(path[i - 1], path[i])) return false;
+  return true;
+}
+
 }  // namespace
 
 std::shared_ptr<const Mission::Router> Mission::Router::build(const Mission& m) {
@@ -452,13 +458,19 @@ std::shared_ptr<const Mission::Router> Mission::Router::build(const Mission& m) 
         const routing::Pose to{b, free ? routing::free_arrival_yaw(a, b, radius) : *entries.at(b)};
         if (r->dubins[v].count({a.p, b})) continue;  // the start wins over an exit at the same place
         const double length = routing::dubins_length(a, to, radius);
-        if (r->visibility) {
-          const std::vector<Point> path = routing::dubins_path(a, to, radius);
-          bool clear = true;
-          for (std::size_t i = 1; i < path.size() && clear; ++i) clear = r->visibility->free(path[i - 1], path[i]);
-          if (!clear) continue;  // the shortest path around the zones instead
+        if (r->visibility && !clear_of_zones(*r->visibility, routing::dubins_path(a, to, radius))) {
+          // The shortest path around the zones, with the turn onto its
+          // first straight: a start heading still costs its turn.
+          const std::vector<Point> around = r->visibility->path(a.p, b);
+          if (around.size() < 3) continue;  // straight and blocked: not reached
+          const routing::Pose corner{around[1], routing::free_arrival_yaw(a, around[1], radius)};
+          if (!clear_of_zones(*r->visibility, routing::dubins_path(a, corner, radius))) continue;
+          const double turn = routing::dubins_length(a, corner, radius);
+          r->dubins[v].emplace(std::pair{a.p, b},
+                               DubinsLeg{turn + r->visibility->distance(around[1], b), a, corner, b});
+          continue;
         }
-        r->dubins[v].emplace(std::pair{a.p, b}, DubinsLeg{length, a, to});
+        r->dubins[v].emplace(std::pair{a.p, b}, DubinsLeg{length, a, to, std::nullopt});
       }
     }
   }
@@ -488,7 +500,13 @@ std::vector<Point> Mission::travel_path(int v, Point a, Point b) const {
     const auto& legs = router_->dubins[v];
     if (auto it = legs.find({a, b}); it != legs.end()) {
       const Vehicle& veh = s_.vehicles[v];
-      return routing::dubins_path(it->second.from, it->second.to, turn_radius(veh.speed, veh.max_bank));
+      std::vector<Point> path =
+          routing::dubins_path(it->second.from, it->second.to, turn_radius(veh.speed, veh.max_bank));
+      if (it->second.end) {
+        const std::vector<Point> rest = travel_path(it->second.to.p, *it->second.end);
+        path.insert(path.end(), rest.begin() + 1, rest.end());
+      }
+      return path;
     }
   }
   return travel_path(a, b);

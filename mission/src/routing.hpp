@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <optional>
 #include <vector>
 
 #include "spaplan/mission/mission.hpp"
@@ -74,6 +75,9 @@ struct Mission::Router {
   struct DubinsLeg {
     double length = 0;
     routing::Pose from, to;
+    // Around zones: the Dubins turn to the first corner of the shortest path
+    // around them (to.p), then that path on to `end`.
+    std::optional<Point> end;
   };
   std::unique_ptr<routing::Visibility> visibility;  // null without zones
   // By vehicle: the Dubins legs that stay clear of the zones.
