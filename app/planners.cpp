@@ -1,5 +1,5 @@
 // The registry of planners: the one place that maps a --method name to a
-// planner (docs/planners.md says how to add one).
+// planner (docs/architecture.md, "Adding a planner").
 #include <fmt/format.h>
 
 #include "common.hpp"

@@ -1,4 +1,4 @@
-// The planner contract (see docs/planners.md for how to add one).
+// The planner contract (docs/architecture.md, "Adding a planner", says what a planner must keep).
 #pragma once
 
 #include <atomic>
