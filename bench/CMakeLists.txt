@@ -4,6 +4,7 @@
 add_library(spaplan_bench
   src/generator.cpp
   src/runner.cpp
+  src/report.cpp
 )
 add_library(spaplan::bench ALIAS spaplan_bench)
 target_include_directories(spaplan_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
