@@ -5,6 +5,7 @@
 add_library(spaplan_replan
   src/states.cpp
   src/residual.cpp
+  src/residual_term.cpp
   src/replan.cpp
 )
 add_library(spaplan::replan ALIAS spaplan_replan)
