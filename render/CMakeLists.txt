@@ -4,6 +4,7 @@ add_library(spaplan_render
   src/svg_writer.cpp
   src/common.cpp
   src/map.cpp
+  src/map_layers.cpp
   src/gantt.cpp
 )
 add_library(spaplan::render ALIAS spaplan_render)
