@@ -7,6 +7,7 @@ add_library(spaplan_schedule
   src/assignment_order.cpp
   src/plan_io.cpp
   src/timing.cpp
+  src/timing_graph.cpp
   src/waypoints.cpp
   src/verify.cpp
   src/planner.cpp

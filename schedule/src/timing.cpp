@@ -10,6 +10,7 @@
 
 #include "spaplan/spec/ast.hpp"
 #include "structure.hpp"
+#include "timing_graph.hpp"
 
 namespace spaplan::schedule {
 
@@ -28,142 +29,16 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-std::string where(const detail::Gap& g) {
-  return fmt::format("`{}` at {}:{}", g.sync ? "S" : ".", g.loc.line, g.loc.column);
-}
-
-enum class EdgeKind {
-  Origin,
-  Travel,
-  BeforeEnd,
-  AfterStart,
-  Delay,
-  SyncStart,
-  SyncEqual,
-  WindowLo,     // 0 -> k: k starts at or after the window's opening
-  WindowHi,     // k -> 0: k ends by the window's closing
-  RefEnd,       // j -> R: the reference point is the latest end of the preceding term
-  RefFirst,     // j -> M (a min node): the reference point is its earliest start
-  RefLo,        // R|M -> k: k starts at or after the reference + lo
-  RefHiEnd,     // k -> R: the reference must be late enough for k's end
-  RefHiStart,   // k -> j: k ends within hi of the start of j
-  Witness,      // R -> j: j is the latest-ending objective before the window
-  StartAfter,   // M -> k: k starts once the operands before it have started
-};
-
-struct Edge {
-  int from = 0;
-  int to = 0;
-  double w = 0;
-  EdgeKind kind = EdgeKind::Origin;
-  int vehicle = -1;
-  const detail::Gap* gap = nullptr;
-  const detail::WindowUse* window = nullptr;
-  const detail::StartAfterGap* after = nullptr;
-};
-
-// A relative window measured from the end of a preceding term: its reference
-// node R must not exceed the latest end of `ref_atoms` (a disjunction, hence
-// the branching in solve_graph).
-struct MaxCheck {
-  int node = -1;
-  const detail::WindowUse* window = nullptr;
-};
-
-struct Graph {
-  // Node 0 is the mission start; nodes 1..A are atoms; then auxiliary nodes.
-  int nodes = 1;
-  std::vector<Edge> edges;
-  std::vector<std::string> aux_name;  // by node - (A + 1)
-  std::vector<char> is_min;           // by node: value = min over its in-edges (else max)
-  std::vector<MaxCheck> checks;
-};
-
-struct Fixpoint {
-  bool feasible = false;
-  std::vector<double> dist;
-  std::vector<int> pred;  // edge index
-  int trigger = -1;       // infeasible: a node on the offending cycle
-  bool exhausted = false;  // the pass budget ran out: nothing was proven
-};
-
-// Least solution of x_to >= x_from + w (max nodes) and x_to >= min over
-// in-edges (min nodes), x_0 = 0. Values only rise, so iterating to a fixpoint
-// gives the least solution. Every constraint set here is closed under
-// componentwise minimum, so the least solution is the earliest schedule.
-// When no min node exists this is Bellman-Ford (a change in the n-th pass
-// proves a positive cycle); otherwise a solution exists iff no value exceeds
-// the sum of the positive weights (the least solution is then a longest path
-// of a graph without positive cycles, choosing one in-edge per min node).
-Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vector<std::vector<int>>& min_in) {
-  Fixpoint f;
-  f.dist.assign(g.nodes, kNegInf);
-  f.pred.assign(g.nodes, -1);
-  f.dist[0] = 0;
-  bool any_min = false;
-  for (int n = 0; n < g.nodes; ++n) any_min = any_min || g.is_min[n];
-  double horizon = 1;
-  for (const Edge& e : edges) horizon += std::max(0.0, e.w);
-  horizon *= 1 + 1e-9;
-  const long long max_passes = any_min ? std::max<long long>(20LL * g.nodes, 200000) : g.nodes;
-  auto raise = [](double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); };
-  int changed = -1;
-  for (long long pass = 0; pass < max_passes; ++pass) {
-    changed = -1;
-    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
-      const Edge& ed = edges[e];
-      if (g.is_min[ed.to] || f.dist[ed.from] == kNegInf) continue;
-      const double cand = ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w;
-      if (ed.to == 0) {
-        // A deadline: the mission start is fixed, so this is a conflict.
-        if (raise(cand, 0.0)) {
-          f.pred[0] = e;
-          f.trigger = 0;
-          return f;
-        }
-        continue;
-      }
-      if (raise(cand, f.dist[ed.to])) {
-        f.dist[ed.to] = cand;
-        f.pred[ed.to] = e;
-        changed = ed.to;
-      }
-    }
-    for (int n = 0; n < g.nodes && any_min; ++n) {
-      if (!g.is_min[n] || min_in[n].empty()) continue;
-      double best = std::numeric_limits<double>::infinity();
-      int arg = -1;
-      for (int e : min_in[n]) {
-        const Edge& ed = edges[e];
-        const double c = f.dist[ed.from] == kNegInf ? kNegInf : (ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w);
-        if (c < best) {
-          best = c;
-          arg = e;
-        }
-      }
-      if (best != kNegInf && raise(best, f.dist[n])) {
-        f.dist[n] = best;
-        f.pred[n] = arg;
-        changed = n;
-      }
-    }
-    if (changed < 0) {
-      f.feasible = true;
-      return f;
-    }
-    if (any_min && f.dist[changed] > horizon) {
-      f.trigger = changed;
-      return f;
-    }
-  }
-  f.trigger = changed;
-  f.exhausted = any_min;
-  return f;
-}
-
 }  // namespace
 
+// The least solution of the assignment's constraint graph
+// (timing_graph.cpp), with a branching over the witnesses of relative
+// deadlines measured from the end of a preceding term.
 Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart* from) {
+  using detail::Edge;
+  using detail::EdgeKind;
+  using detail::Fixpoint;
+  using detail::MaxCheck;
   const auto& m = p.m();
   const int A = p.atom_count();
   Timing out;
@@ -171,278 +46,15 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   out.arrive.assign(A, kNaN);
   out.completion.assign(m.vehicle_count(), 0.0);
 
-  std::vector<bool> selected(A, false);
-  std::vector<int> vehicle_of(A, -1);
-  std::vector<double> dur(A, 0.0);
-  for (int v = 0; v < static_cast<int>(a.sequences.size()); ++v) {
-    for (const Step& s : a.sequences[v]) {
-      selected[s.atom] = true;
-      vehicle_of[s.atom] = v;
-      dur[s.atom] = m.options(p.atoms[s.atom].task, v)[s.option].duration;
-    }
-  }
-  auto atom_node = [](int atom) { return atom + 1; };
-  auto name_of = [&](int atom) { return fmt::format("{} (atom {})", p.atoms[atom].text, atom); };
-
-  Graph g;
-  g.nodes = A + 1;
-  auto add_aux = [&](std::string name) {
-    g.aux_name.push_back(std::move(name));
-    return g.nodes++;
-  };
-  for (int i = 0; i < A; ++i)
-    if (selected[i]) g.edges.push_back({0, atom_node(i), 0.0, EdgeKind::Origin});
-
-  auto start_pos = [&](int v) {
-    return from && v < static_cast<int>(from->position.size()) ? from->position[v] : m.vehicle(v).position;
-  };
-  auto start_ready = [&](int v) {
-    return from && v < static_cast<int>(from->ready.size()) ? from->ready[v] : m.vehicle(v).start_time;
-  };
-  if (from && from->release) {
-    for (int i = 0; i < A; ++i)
-      if (selected[i]) g.edges.push_back({0, atom_node(i), *from->release, EdgeKind::Origin});
-  }
-  if (from && from->synchronized_start) {
-    std::vector<int> init;
-    detail::init_selected(p.term, selected, init);
-    if (init.size() > 1) {
-      int sync_node = add_aux("the common start of the segment");
-      g.edges.push_back({0, sync_node, from->release.value_or(0.0), EdgeKind::Origin});
-      for (int c : init) {
-        g.edges.push_back({sync_node, atom_node(c), 0.0, EdgeKind::SyncStart});
-        g.edges.push_back({atom_node(c), sync_node, 0.0, EdgeKind::SyncEqual});
-      }
-    }
-  }
-
-  // Vehicles fly their objectives one after another at nominal speed.
-  for (int v = 0; v < static_cast<int>(a.sequences.size()); ++v) {
-    const auto& seq = a.sequences[v];
-    mission::Point pos = start_pos(v);
-    double ready = start_ready(v);
-    int prev = -1;
-    for (const Step& s : seq) {
-      const auto& opt = m.options(p.atoms[s.atom].task, v)[s.option];
-      double travel = m.travel_time(v, pos, opt.entry);
-      if (prev < 0) {
-        g.edges.push_back({0, atom_node(s.atom), ready + travel, EdgeKind::Travel, v});
-      } else {
-        g.edges.push_back({atom_node(prev), atom_node(s.atom), dur[prev] + travel, EdgeKind::Travel, v});
-      }
-      pos = opt.exit;
-      prev = s.atom;
-    }
-  }
-
-  if (p.dot == mission::DotSemantics::Assignment) {
-    // UxAS's `.` orders assignments, not times: the flight orders must fit
-    // one global sequence of assignments (docs/semantics.md); then `.` adds
-    // no timing constraint (each vehicle's own order is its travel edges).
-    std::vector<std::vector<int>> by_vehicle(a.sequences.size());
-    for (std::size_t v = 0; v < a.sequences.size(); ++v)
-      for (const Step& s : a.sequences[v]) by_vehicle[v].push_back(s.atom);
-    out.reason = detail::assignment_order_conflict(p, by_vehicle);
-    if (!out.reason.empty()) return out;
-  }
-  const std::vector<detail::Gap> all_gaps = detail::gaps(p.term, selected);
-  for (const auto& gap : all_gaps) {
-    if (!gap.sync && p.dot == mission::DotSemantics::Assignment) continue;
-    int end_node = add_aux(fmt::format("the end of the block before {}", where(gap)));
-    for (int b : gap.before) g.edges.push_back({atom_node(b), end_node, dur[b], EdgeKind::BeforeEnd, -1, &gap});
-    if (!gap.sync) {
-      for (int c : gap.after) g.edges.push_back({end_node, atom_node(c), 0.0, EdgeKind::AfterStart, -1, &gap});
-      continue;
-    }
-    int sync_node = add_aux(fmt::format("the common start after {}", where(gap)));
-    g.edges.push_back({end_node, sync_node, gap.delay, EdgeKind::Delay, -1, &gap});
-    for (int c : gap.after) g.edges.push_back({end_node, atom_node(c), gap.delay, EdgeKind::AfterStart, -1, &gap});
-    for (int c : gap.after_init) {
-      g.edges.push_back({sync_node, atom_node(c), 0.0, EdgeKind::SyncStart, -1, &gap});
-      g.edges.push_back({atom_node(c), sync_node, 0.0, EdgeKind::SyncEqual, -1, &gap});
-    }
-  }
-
-  // Windows and `~` (docs/semantics.md, "Timing constraints").
-  std::vector<detail::StartAfterGap> after_gaps;
-  std::vector<detail::WindowUse> wins;
-  if (p.timed) {
-    after_gaps = detail::start_after_gaps(p.term, selected);
-    wins = detail::windows(p.term, selected);
-  }
-  g.is_min.assign(g.nodes, 0);
-  auto add_min_node = [&](std::string name, const std::vector<int>& sources, EdgeKind kind,
-                          const detail::WindowUse* w, const detail::StartAfterGap* sa) {
-    int n = add_aux(std::move(name));
-    g.is_min.push_back(1);
-    for (int j : sources) {
-      Edge e{atom_node(j), n, 0.0, kind};
-      e.window = w;
-      e.after = sa;
-      g.edges.push_back(e);
-    }
-    return n;
-  };
-  for (const auto& sa : after_gaps) {
-    if (sa.before.empty() || sa.after.empty()) continue;
-    int mnode = add_min_node(fmt::format("the first start before `~` at {}:{}", sa.loc.line, sa.loc.column),
-                             sa.before, EdgeKind::RefFirst, nullptr, &sa);
-    for (int k : sa.after) {
-      Edge e{mnode, atom_node(k), 0.0, EdgeKind::StartAfter};
-      e.after = &sa;
-      g.edges.push_back(e);
-    }
-  }
-  for (const auto& w : wins) {
-    if (w.atoms.empty()) continue;
-    const double lo = w.window.lo, hi = w.window.hi;
-    auto push = [&](int tail, int head, double wt, EdgeKind kind) {
-      Edge e{tail, head, wt, kind};
-      e.window = &w;
-      g.edges.push_back(e);
-    };
-    switch (w.ref) {
-      case detail::WindowRef::Origin: {
-        const double shift = w.window.relative && from && from->window_origin ? *from->window_origin : 0.0;
-        for (int k : w.atoms) {
-          push(0, atom_node(k), lo + shift, EdgeKind::WindowLo);
-          push(atom_node(k), 0, dur[k] - hi - shift, EdgeKind::WindowHi);
-        }
-        break;
-      }
-      case detail::WindowRef::StartOf: {
-        if (w.ref_atoms.empty()) break;
-        int mnode = add_min_node(fmt::format("the start of the term before the {}", detail::describe(w)),
-                                 w.ref_atoms, EdgeKind::RefFirst, &w, nullptr);
-        for (int k : w.atoms) {
-          push(mnode, atom_node(k), lo, EdgeKind::RefLo);
-          for (int j : w.ref_atoms) push(atom_node(k), atom_node(j), dur[k] - hi, EdgeKind::RefHiStart);
-        }
-        break;
-      }
-      case detail::WindowRef::EndOf: {
-        if (w.ref_atoms.empty()) break;
-        int r = add_aux(fmt::format("the end of the term before the {}", detail::describe(w)));
-        g.is_min.push_back(0);
-        for (int j : w.ref_atoms) push(atom_node(j), r, dur[j], EdgeKind::RefEnd);
-        for (int k : w.atoms) {
-          push(r, atom_node(k), lo, EdgeKind::RefLo);
-          push(atom_node(k), r, dur[k] - hi, EdgeKind::RefHiEnd);
-        }
-        g.checks.push_back({r, &w});
-        break;
-      }
-    }
-  }
-  g.is_min.resize(g.nodes, 0);
-
-  auto explain = [&](const std::vector<Edge>& edges, const Fixpoint& f) {
-    // Walk back into the cycle, then collect it.
-    int x = f.trigger;
-    for (int i = 0; i < g.nodes && f.pred[x] >= 0; ++i) x = edges[f.pred[x]].from;
-    std::vector<int> cycle;
-    int y = x;
-    while (f.pred[y] >= 0) {
-      cycle.push_back(f.pred[y]);
-      y = edges[f.pred[y]].from;
-      if (y == x || cycle.size() > static_cast<std::size_t>(g.nodes)) break;
-    }
-    std::reverse(cycle.begin(), cycle.end());
-    auto node_name = [&](int n) {
-      return n == 0 ? std::string("the mission start") : n <= A ? name_of(n - 1) : g.aux_name[n - A - 1];
-    };
-    std::vector<std::string> parts;
-    std::vector<int> sync_atoms;
-    std::vector<int> travel_vehicles;
-    bool timed_part = false;
-    for (int e : cycle) {
-      const Edge& ed = edges[e];
-      switch (ed.kind) {
-        case EdgeKind::Travel:
-          if (ed.from == 0)
-            parts.push_back(fmt::format("{} reaches {} at {:.6g} s at the earliest", m.vehicle(ed.vehicle).id,
-                                        node_name(ed.to), ed.w));
-          else
-            parts.push_back(fmt::format("{} flies {} before {}", m.vehicle(ed.vehicle).id, node_name(ed.from),
-                                        node_name(ed.to)));
-          travel_vehicles.push_back(ed.vehicle);
-          break;
-        case EdgeKind::BeforeEnd:
-          parts.push_back(fmt::format("{} must end before {} is reached", node_name(ed.from), node_name(ed.to)));
-          break;
-        case EdgeKind::AfterStart:
-          parts.push_back(fmt::format("{} may start only after {}", node_name(ed.to), node_name(ed.from)));
-          break;
-        case EdgeKind::Delay:
-          parts.push_back(fmt::format("{} comes {:.6g} s after {}", node_name(ed.to), ed.w, node_name(ed.from)));
-          break;
-        case EdgeKind::SyncStart:
-          parts.push_back(fmt::format("{} starts at {}", node_name(ed.to), node_name(ed.from)));
-          sync_atoms.push_back(ed.to - 1);
-          break;
-        case EdgeKind::SyncEqual:
-          parts.push_back(fmt::format("{} starts at {}", node_name(ed.from), node_name(ed.to)));
-          sync_atoms.push_back(ed.from - 1);
-          break;
-        case EdgeKind::WindowLo:
-          timed_part = true;
-          parts.push_back(fmt::format("{} starts at or after {:.6g} s ({})", node_name(ed.to), ed.w,
-                                      detail::describe(*ed.window)));
-          break;
-        case EdgeKind::WindowHi:
-          timed_part = true;
-          parts.push_back(fmt::format("{} must end by {:.6g} s ({})", node_name(ed.from), dur[ed.from - 1] - ed.w,
-                                      detail::describe(*ed.window)));
-          break;
-        case EdgeKind::RefEnd:
-          parts.push_back(fmt::format("{} ends no later than {}", node_name(ed.from), node_name(ed.to)));
-          break;
-        case EdgeKind::RefFirst:
-          parts.push_back(fmt::format("{} is the start of {}", node_name(ed.to), node_name(ed.from)));
-          break;
-        case EdgeKind::RefLo:
-          timed_part = true;
-          parts.push_back(fmt::format("{} starts at least {:.6g} s after {}", node_name(ed.to), ed.window->window.lo,
-                                      node_name(ed.from)));
-          break;
-        case EdgeKind::RefHiEnd:
-          timed_part = true;
-          parts.push_back(fmt::format("{} must end within {:.6g} s of {}", node_name(ed.from), ed.window->window.hi,
-                                      node_name(ed.to)));
-          break;
-        case EdgeKind::RefHiStart:
-          timed_part = true;
-          parts.push_back(fmt::format("{} must end within {:.6g} s of the start of {} ({})", node_name(ed.from),
-                                      ed.window->window.hi, node_name(ed.to), detail::describe(*ed.window)));
-          break;
-        case EdgeKind::Witness:
-          parts.push_back(fmt::format("{} is the last to end before the {}", node_name(ed.to),
-                                      detail::describe(*ed.window)));
-          break;
-        case EdgeKind::StartAfter:
-          parts.push_back(fmt::format("{} may start only once {} has", node_name(ed.to), node_name(ed.from)));
-          break;
-        case EdgeKind::Origin:
-          break;
-      }
-    }
-    std::string summary;
-    std::sort(sync_atoms.begin(), sync_atoms.end());
-    sync_atoms.erase(std::unique(sync_atoms.begin(), sync_atoms.end()), sync_atoms.end());
-    if (sync_atoms.size() >= 2 && !travel_vehicles.empty()) {
-      for (std::size_t i = 0; i < sync_atoms.size() && summary.empty(); ++i)
-        for (std::size_t j = i + 1; j < sync_atoms.size() && summary.empty(); ++j)
-          if (vehicle_of[sync_atoms[i]] == vehicle_of[sync_atoms[j]])
-            summary = fmt::format("{} and {} must start at the same instant but are both flown by {}; ",
-                                  name_of(sync_atoms[i]), name_of(sync_atoms[j]),
-                                  m.vehicle(vehicle_of[sync_atoms[i]]).id);
-    }
-    if (summary.empty() && timed_part) summary = "a time window cannot be met; ";
-    std::string chain;
-    for (std::size_t i = 0; i < parts.size(); ++i) chain += (i ? "; " : "") + parts[i];
-    return fmt::format("no timing exists: {}{}: {}", summary, f.trigger == 0 ? "conflicting constraints" : "cyclic constraints",
-                       chain);
-  };
+  detail::TimingGraph tg(p, a, from);
+  out.reason = tg.build();
+  if (!out.reason.empty()) return out;
+  const detail::Graph& g = tg.g;
+  const std::vector<double>& dur = tg.dur;
+  auto atom_node = [](int atom) { return detail::TimingGraph::atom_node(atom); };
+  auto start_pos = [&](int v) { return tg.start_pos(v); };
+  auto start_ready = [&](int v) { return tg.start_ready(v); };
+  auto explain = [&](const std::vector<Edge>& edges, const Fixpoint& f) { return tg.explain(edges, f); };
 
   std::vector<std::vector<int>> min_in(g.nodes);
   auto rebuild_min_in = [&](const std::vector<Edge>& edges) {
@@ -479,7 +91,7 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   long long branches = 0;
   std::function<void()> branch = [&]() {
     if (++branches > kMaxBranches) return;
-    Fixpoint f = fixpoint(g, edges, min_in);
+    Fixpoint f = detail::fixpoint(g, edges, min_in);
     if (f.exhausted) out.truncated = true;
     if (!f.feasible) {
       if (first_reason.empty()) first_reason = explain(edges, f);
