@@ -1,4 +1,4 @@
-# interop: UxAS (LMCP XML) messages in and out, and the geodetic frame that
+# interop: UxAS (LMCP XML) messages in and out, LMCP binary and its TCP framing, and the geodetic frame that
 # maps latitude/longitude to the planner's local metres.
 find_package(pugixml REQUIRED)
 # Upstream GeographicLib installs a config file with an imported target;
@@ -26,6 +26,9 @@ add_library(spaplan_interop
   src/planar.cpp
   src/uxas_import.cpp
   src/lmcp.cpp
+  src/lmcp_schema.cpp
+  src/lmcp_binary.cpp
+  src/lmcp_frame.cpp
 )
 add_library(spaplan::interop ALIAS spaplan_interop)
 target_include_directories(spaplan_interop PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -1,6 +1,7 @@
+find_package(pugixml REQUIRED)
 spaplan_add_test(test_interop
-  SOURCES test_import.cpp test_lmcp.cpp test_routing.cpp
-  LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib)
+  SOURCES test_import.cpp test_lmcp.cpp test_routing.cpp test_lmcp_wire.cpp
+  LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib pugixml::pugixml fmt::fmt)
 
 # The command line on the UxAS examples.
 set(UXAS ${PROJECT_SOURCE_DIR}/scenarios/uxas)
