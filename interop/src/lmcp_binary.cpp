@@ -78,7 +78,11 @@ class Decoder {
     path_.push_back(t->name);
     for (const FieldDef* f : t->fields) {
       path_.push_back(f->name);
-      field(n.append_child(f->name.c_str()), *f, depth);
+      pugi::xml_node fn = n.append_child(f->name.c_str());
+      field(fn, *f, depth);
+      // A null object: an empty field element, or none where null is the
+      // default (as lmcplib's toXML writes it; both read back as null).
+      if (f->kind == Kind::Object && !f->array && f->null_default && !fn.first_child()) n.remove_child(fn);
       path_.pop_back();
     }
     path_.pop_back();

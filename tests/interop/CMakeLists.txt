@@ -45,3 +45,11 @@ spaplan_uxas_cli_test(solve_dubins EXIT 0 ARGS solve ${UXAS}/assign-tasks --trav
 spaplan_uxas_cli_test(verify_dubins EXIT 0 ARGS verify ${UXAS}/assign-tasks assign-dubins.json --travel dubins
                       OUT_HAS "valid")
 set_tests_properties(cli.uxas.verify_dubins PROPERTIES DEPENDS cli.uxas.solve_dubins)
+
+# Byte for byte against AMASE's lmcplib.jar (LmcpJava.java, compiled by the
+# test). Its own main exits 77 without a JDK or an AMASE tree: skipped.
+add_executable(test_lmcp_java test_lmcp_java.cpp)
+target_link_libraries(test_lmcp_java PRIVATE Catch2::Catch2 spaplan_warnings spaplan::interop spaplan::bnb pugixml::pugixml)
+target_compile_definitions(test_lmcp_java PRIVATE SPAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME interop.lmcp_java COMMAND test_lmcp_java)
+set_tests_properties(interop.lmcp_java PROPERTIES SKIP_RETURN_CODE 77 LABELS amase)

@@ -27,6 +27,9 @@ import java.util.List;
 
 public class LmcpJava {
   private static int counter = 0;
+  // The CMASI uint32 fields.
+  private static final List<String> UINT32 =
+      Arrays.asList("VideoStreamHorizontalResolution", "VideoStreamVerticalResolution", "Cycles");
 
   // Concrete stand-ins for the base classes that fields declare, so decoding
   // meets a subtype where the field names its base.
@@ -80,6 +83,8 @@ public class LmcpJava {
           ArrayList<Object> list = (ArrayList<Object>) f.get(o);
           int n = depth < 3 ? 2 : 0;
           for (int k = 0; k < n; ++k) list.add(make((Class<?>) item, depth + 1));
+        } else if (UINT32.contains(f.getName())) {
+          f.set(o, (long) (++counter) * 65537L);  // Java holds uint32 in a long: keep it in range
         } else if (depth < 4 || scalar(f.getType()) != null) {
           f.set(o, make(f.getType(), depth + 1));
         }
