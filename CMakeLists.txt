@@ -69,6 +69,7 @@ add_subdirectory(formulation)
 # Benchmark targets are inside, behind SPAPLAN_BUILD_BENCH.
 add_subdirectory(bench)
 add_subdirectory(replan)
+add_subdirectory(service)
 add_subdirectory(app)
 
 if(SPAPLAN_FUZZ)

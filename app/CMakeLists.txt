@@ -9,9 +9,10 @@ add_library(spaplan_app_lib STATIC
   cmd_bench.cpp
   cmd_generate.cpp
   cmd_replan.cpp
+  cmd_serve.cpp
 )
 target_include_directories(spaplan_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spaplan_app_lib PUBLIC spaplan::schedule spaplan::interop spaplan::bnb spaplan::formulation spaplan::render spaplan::replan CLI11::CLI11 fmt::fmt PRIVATE spaplan::bench spaplan_warnings)
+target_link_libraries(spaplan_app_lib PUBLIC spaplan::schedule spaplan::interop spaplan::bnb spaplan::formulation spaplan::render spaplan::replan spaplan::service CLI11::CLI11 fmt::fmt PRIVATE spaplan::bench spaplan_warnings)
 
 add_executable(spaplan main.cpp)
 target_link_libraries(spaplan PRIVATE spaplan_app_lib spaplan_warnings)

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   app::add_import_command(app, run);
   app::add_bench_command(app, run);
   app::add_generate_command(app, run);
+  app::add_serve_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,104 @@
+// `spaplan serve`: the planner on the LMCP bus (service/).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <csignal>
+#include <iostream>
+
+#include "common.hpp"
+#include "spaplan/service/service.hpp"
+
+namespace spaplan::app {
+
+namespace {
+
+struct ServeArgs {
+  std::string host = "localhost";
+  int port = 5555;
+  std::string messages;
+  std::string method = "bnb";
+  std::string objective;
+  std::string travel;
+  std::string work_dir;
+  double time_limit = 10;
+  long long node_limit = -1;
+  double retry_max = 8;
+  int max_connections = -1;
+};
+
+// CLI11's PositiveNumber lets NaN through (see cmd_solve.cpp).
+CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v <= 0)
+          return fmt::format("expected a positive finite number of seconds, got \"{}\"", text);
+        return {};
+      },
+      "SECONDS");
+}
+
+int run_serve(const ServeArgs& a) {
+  service::Options o;
+  o.host = a.host;
+  o.port = a.port;
+  o.time_limit = a.time_limit;
+  o.node_limit = a.node_limit;
+  o.retry_max = a.retry_max;
+  o.max_connections = a.max_connections;
+  o.travel = a.travel;
+  o.work_dir = a.work_dir;
+  if (!a.objective.empty()) o.objective = a.objective == "minmax" ? mission::CostKind::Minmax : mission::CostKind::Cumulative;
+  const std::string method = a.method;
+  o.make_planner = [method] { return make_planner(method); };
+  o.stop = &interrupted();
+  service::Service svc(o);
+  if (!a.messages.empty()) svc.preload(a.messages);
+  install_sigint_handler();
+  // Also end cleanly on SIGTERM (how test harnesses stop a service).
+  std::signal(SIGTERM, [](int) { interrupted().store(true); });
+  const int rc = service::run(svc, o);
+  const service::Counters& c = svc.counters();
+  std::cerr << fmt::format(
+      "serve: stopped after {} connections: {} frames ({} bad), {} bad messages, {} skipped, {} requests, {} responses, "
+      "{} replans, {} failed\n",
+      c.connections, c.frames, c.bad_frames, c.bad_messages, c.skipped, c.requests, c.responses, c.replans, c.failures);
+  return rc == 0 && interrupted().load() ? kInterrupted : rc;
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("serve", "Plan on the LMCP bus: answer AutomationRequests from AMASE or UxAS over TCP");
+  cmd->footer(
+      "Connects to HOST:PORT (AMASE's TcpServer listens on 5555, where UxAS's LmcpObjectNetworkTcpBridge connects), "
+      "reads sentinel-framed LMCP, keeps the vehicle configurations and states, tasks, zones and regions it hears, "
+      "and answers each AutomationRequest with a verified AutomationResponse. A RemoveEntities naming planned "
+      "vehicles replans the rest of the plan. Bad frames are logged and skipped; a lost connection is retried. "
+      "Each request's messages and answer are kept in --work-dir/request-N (docs/formats.md, \"LMCP on the wire\").");
+  auto a = std::make_shared<ServeArgs>();
+  cmd->add_option("--host", a->host, "LMCP server to connect to")->capture_default_str();
+  cmd->add_option("--port", a->port, "Its TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
+  cmd->add_option("--messages", a->messages,
+                  "Folder of LMCP XML messages (e.g. a UxAS MessagesToSend) to start from, as if received");
+  cmd->add_option("--method", a->method, "Planner")->check(CLI::IsMember(planner_names()))->capture_default_str();
+  cmd->add_option("--objective", a->objective, "Cost (default: the imported scenario's)")
+      ->check(CLI::IsMember({"cumulative", "minmax"}));
+  cmd->add_option("--travel", a->travel, "Travel between tasks, as for solve")
+      ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
+  cmd->add_option("--time-limit", a->time_limit, "Planning time per request (and per replan), seconds")
+      ->check(positive_seconds())
+      ->capture_default_str();
+  cmd->add_option("--node-limit", a->node_limit, "Also stop each search after N nodes (repeatable answers)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--work-dir", a->work_dir, "Where each request's messages, plan and response are kept "
+                                             "(default: a spaplan-serve folder in the temporary directory)");
+  cmd->add_option("--retry-max", a->retry_max, "Longest wait between reconnection attempts, seconds")
+      ->check(positive_seconds())
+      ->capture_default_str();
+  cmd->add_option("--max-connections", a->max_connections, "Stop after this many connections have ended")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([&run, a] { run = [a] { return run_serve(*a); }; });
+}
+
+}  // namespace spaplan::app

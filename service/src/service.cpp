@@ -1,0 +1,469 @@
+// The planner's state on the bus: what it has heard, and the plan it sent.
+#include <fmt/format.h>
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "spaplan/interop/geodesy.hpp"
+#include "spaplan/interop/lmcp.hpp"
+#include "spaplan/mission/mission.hpp"
+#include "spaplan/replan/replan.hpp"
+#include "spaplan/schedule/plan.hpp"
+#include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/verify.hpp"
+#include "spaplan/service/service.hpp"
+#include "spaplan/spec/parser.hpp"
+
+namespace spaplan::service {
+
+namespace fs = std::filesystem;
+namespace lmcp = interop::lmcp;
+
+namespace {
+
+const std::set<std::string> kRequestTypes = {"AutomationRequest", "TemporalAutomationRequest", "UniqueAutomationRequest",
+                                             "ImpactAutomationRequest"};
+
+std::optional<long long> integer_child(pugi::xml_node n, const char* name) {
+  pugi::xml_node c;
+  for (pugi::xml_node x : n.children(name)) c = x;  // the last one, as LMCP readers keep
+  if (!c) return std::nullopt;
+  const std::string t = c.text().get();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(t.c_str(), &end, 10);
+  if (t.empty() || *end || errno == ERANGE) return std::nullopt;
+  return v;
+}
+
+std::vector<long long> id_list(pugi::xml_node n, const char* name) {
+  std::vector<long long> out;
+  for (pugi::xml_node list : n.children(name))
+    for (pugi::xml_node c : list.children()) {
+      if (c.type() != pugi::node_element) continue;
+      char* end = nullptr;
+      const long long v = std::strtoll(c.text().get(), &end, 10);
+      if (end != c.text().get() && !*end && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+    }
+  return out;
+}
+
+std::string join(const std::vector<long long>& ids) {
+  std::string s;
+  for (long long id : ids) s += (s.empty() ? "" : ", ") + std::to_string(id);
+  return s;
+}
+
+struct Pending {
+  int number = 0;
+  std::string xml;
+  std::string where;  // "stream byte N" or the file it was read from
+  std::vector<long long> entities;
+  std::vector<long long> tasks;
+  bool waiting_logged = false;
+};
+
+// The plan last sent, with what it was planned on.
+struct Current {
+  int request = 0;
+  std::unique_ptr<mission::Mission> mission;
+  std::unique_ptr<schedule::Problem> problem;
+  schedule::Plan plan;
+  long long t0_ms = 0;  // scenario time of the states it started from
+  std::set<std::string> lost;
+};
+
+// The part of a plan from time `at` on, for the vehicles that fly it: the
+// waypoints from `at` (a vehicle past its last one holds there). Vehicles
+// that are lost, or have nothing left to fly, get no command.
+schedule::Plan future_of(const schedule::Plan& p, double at, const std::set<std::string>& lost) {
+  schedule::Plan f = p;
+  f.vehicles.clear();
+  for (const schedule::VehiclePlan& vp : p.vehicles) {
+    if (lost.count(vp.id) || vp.waypoints.empty()) continue;
+    schedule::VehiclePlan v = vp;
+    v.waypoints.clear();
+    for (const schedule::Waypoint& w : vp.waypoints)
+      if (w.t >= at - 1e-9) v.waypoints.push_back(w);
+    const bool more = std::any_of(vp.schedule.begin(), vp.schedule.end(),
+                                  [&](const schedule::ScheduledObjective& o) { return o.start >= at - 1e-9; });
+    if (!more) continue;
+    if (v.waypoints.empty()) v.waypoints.push_back(vp.waypoints.back());
+    f.vehicles.push_back(std::move(v));
+  }
+  return f;
+}
+
+}  // namespace
+
+struct Service::Impl {
+  Options o;
+  lmcp::FrameReader reader;
+  std::map<std::string, std::string> store;  // "AirVehicleState-400" -> LMCP XML
+  std::map<long long, long long> state_time;  // vehicle -> its last state's Time (ms)
+  std::vector<Pending> pending;
+  std::optional<Current> current;
+  long long next_command = 1;
+  int requests = 0;
+  bool online = false;  // requests are planned once connected (not while preloading)
+  std::set<std::string> skip_logged;
+};
+
+Service::Service(Options o) : impl_(std::make_unique<Impl>()) {
+  impl_->o = std::move(o);
+  // One folder per process by default, so services side by side do not mix.
+  if (impl_->o.work_dir.empty())
+    impl_->o.work_dir = (fs::temp_directory_path() / fmt::format("spaplan-serve-{}", ::getpid())).string();
+}
+
+Service::~Service() = default;
+
+void Service::log(const std::string& line) const {
+  if (impl_->o.log) {
+    impl_->o.log(line);
+  } else {
+    std::cerr << "serve: " << line << "\n";
+  }
+}
+
+std::vector<std::string> Service::receive_bytes(std::string_view bytes) {
+  std::vector<std::string> out;
+  impl_->reader.feed(bytes);
+  for (;;) {
+    std::string err;
+    std::optional<lmcp::Frame> f = impl_->reader.next(&err);
+    if (f) {
+      for (std::string& s : receive(*f)) out.push_back(std::move(s));
+    } else if (!err.empty()) {
+      ++counters_.bad_frames;
+      log(fmt::format("connection {}, {}", counters_.connections, err));
+    } else {
+      break;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> Service::connected() {
+  ++counters_.connections;
+  impl_->online = true;
+  impl_->reader.reset();
+  std::vector<std::string> out;
+  // Requests that arrived before (preloaded, or on an earlier connection).
+  for (std::string& s : answer_pending()) out.push_back(std::move(s));
+  return out;
+}
+
+std::vector<std::string> Service::receive(const lmcp::Frame& f) {
+  ++counters_.frames;
+  const std::string where = fmt::format("connection {}, frame at stream byte {}", counters_.connections, f.offset);
+  if (f.content_type != "lmcp") {
+    ++counters_.skipped;
+    log(fmt::format("{}: content type \"{}\", expected \"lmcp\"; skipped", where, f.content_type));
+    return {};
+  }
+  lmcp::Decoded d;
+  try {
+    d = lmcp::unpack(f.payload);
+  } catch (const lmcp::WireError& e) {
+    ++counters_.bad_messages;
+    log(fmt::format("{} ({}): bad LMCP message: {}; skipped", where, f.descriptor, e.what()));
+    return {};
+  }
+  if (d.type.empty()) {
+    ++counters_.skipped;
+    const std::string key = fmt::format("{} {}", d.series, d.type_id);
+    if (impl_->skip_logged.insert(key).second) {
+      log(fmt::format("{}: objects of series {} type {} ({}) are not known to this tool; skipping them", where,
+                      d.series.empty() ? "?" : d.series, d.type_id, f.descriptor));
+    }
+    return {};
+  }
+  if (d.xml.empty()) return {};  // a null object
+  return handle(d.type, d.xml, where);
+}
+
+std::vector<std::string> Service::handle(const std::string& type, const std::string& xml, const std::string& where) {
+  Impl& m = *impl_;
+  pugi::xml_document doc;
+  if (!doc.load_string(xml.c_str())) {
+    ++counters_.bad_messages;
+    log(fmt::format("{}: {} does not parse as XML; skipped", where, type));
+    return {};
+  }
+  const pugi::xml_node n = doc.document_element();
+  auto keep = [&](const std::string& kind, const char* id_field) {
+    const auto id = integer_child(n, id_field);
+    if (!id) {
+      ++counters_.bad_messages;
+      log(fmt::format("{}: {} without a valid {}; skipped", where, type, id_field));
+      return std::optional<long long>();
+    }
+    m.store[fmt::format("{}-{}", kind, *id)] = xml;
+    return id;
+  };
+  if (type == "AirVehicleConfiguration") {
+    keep(type, "ID");
+  } else if (type == "AirVehicleState") {
+    if (auto id = keep(type, "ID")) m.state_time[*id] = integer_child(n, "Time").value_or(0);
+  } else if (type == "KeepOutZone" || type == "KeepInZone") {
+    keep(type, "ZoneID");
+  } else if (type == "OperatingRegion") {
+    keep(type, "ID");
+  } else if (n.child("TaskID")) {  // every task type carries its TaskID
+    keep("Task", "TaskID");
+  } else if (type == "RemoveTasks") {
+    for (long long id : id_list(n, "TaskList")) m.store.erase(fmt::format("Task-{}", id));
+  } else if (type == "RemoveZones") {
+    for (long long id : id_list(n, "ZoneList")) {
+      m.store.erase(fmt::format("KeepOutZone-{}", id));
+      m.store.erase(fmt::format("KeepInZone-{}", id));
+    }
+  } else if (type == "RemoveEntities") {
+    const std::vector<long long> ids = id_list(n, "EntityList");
+    for (long long id : ids) {
+      m.store.erase(fmt::format("AirVehicleConfiguration-{}", id));
+      m.store.erase(fmt::format("AirVehicleState-{}", id));
+      m.state_time.erase(id);
+    }
+    if (auto r = replan_lost(ids, where)) return {*r};
+    return {};
+  } else if (kRequestTypes.count(type)) {
+    ++counters_.requests;
+    Pending p;
+    p.number = ++m.requests;
+    p.xml = xml;
+    p.where = where;
+    // The vehicles it needs (a wrapper's are in its OriginalRequest or TrialRequest).
+    const pugi::xml_node list = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "EntityList"; });
+    if (list) p.entities = id_list(list.parent(), "EntityList");
+    const pugi::xml_node tasks = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "TaskList"; });
+    if (tasks) p.tasks = id_list(tasks.parent(), "TaskList");
+    log(fmt::format("{}: request {} ({}{})", where, p.number, type,
+                    p.entities.empty() ? "" : ", vehicles " + join(p.entities)));
+    // A newer request replaces one still waiting for its vehicles or tasks.
+    for (const Pending& old : m.pending) {
+      ++counters_.failures;
+      log(fmt::format("request {} is replaced by request {} before it could be planned", old.number, p.number));
+    }
+    m.pending.clear();
+    m.pending.push_back(std::move(p));
+  } else {
+    ++counters_.skipped;
+    return {};
+  }
+  return m.pending.empty() ? std::vector<std::string>{} : answer_pending();
+}
+
+// Requests are answered in the order they came, each once every vehicle it
+// names has a configuration and a state.
+std::vector<std::string> Service::answer_pending() {
+  Impl& m = *impl_;
+  std::vector<std::string> out;
+  while (m.online && !m.pending.empty()) {
+    Pending& p = m.pending.front();
+    std::vector<long long> missing;
+    for (long long id : p.entities) {
+      if (!m.store.count(fmt::format("AirVehicleConfiguration-{}", id)) || !m.store.count(fmt::format("AirVehicleState-{}", id)))
+        missing.push_back(id);
+    }
+    if (p.entities.empty() && !std::any_of(m.store.begin(), m.store.end(), [](const auto& kv) { return kv.first.rfind("AirVehicleState-", 0) == 0; }))
+      missing.push_back(0);
+    std::vector<long long> missing_tasks;
+    for (long long id : p.tasks)
+      if (!m.store.count(fmt::format("Task-{}", id))) missing_tasks.push_back(id);
+    if (!missing.empty() || !missing_tasks.empty()) {
+      if (!p.waiting_logged) {
+        std::vector<std::string> what;
+        if (!missing.empty())
+          what.push_back(p.entities.empty() ? std::string("the configuration and state of a vehicle")
+                                            : "the configuration and state of vehicles " + join(missing));
+        if (!missing_tasks.empty()) what.push_back("tasks " + join(missing_tasks));
+        log(fmt::format("request {} waits for {}", p.number, what.size() == 1 ? what[0] : what[0] + " and " + what[1]));
+      }
+      p.waiting_logged = true;
+      break;
+    }
+    if (auto r = plan_request(0)) out.push_back(std::move(*r));
+    m.pending.erase(m.pending.begin());
+  }
+  return out;
+}
+
+namespace {
+
+schedule::Termination budget(const Options& o) {
+  schedule::Termination stop = schedule::Termination::time_limit(o.time_limit);
+  if (o.node_limit >= 0) stop = stop | schedule::Termination::node_limit(o.node_limit);
+  if (o.stop) stop = stop | schedule::Termination::flag(o.stop);
+  return stop;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  if (!out) throw mission::InputError(p.string(), "cannot write");
+}
+
+std::string frame_response(const std::string& xml) {
+  return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(xml, "AutomationResponse"), "afrl.cmasi.AutomationResponse"));
+}
+
+}  // namespace
+
+// Plans pending request `k`: its messages written to a folder, imported as
+// `import-uxas` does, solved within the budget, verified, sent.
+std::optional<std::string> Service::plan_request(std::size_t k) {
+  Impl& m = *impl_;
+  const Pending& p = m.pending.at(k);
+  const std::string name = fmt::format("request {}", p.number);
+  try {
+    const fs::path dir = fs::path(m.o.work_dir) / fmt::format("request-{}", p.number);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::create_directories(dir);
+    for (const auto& [key, xml] : m.store) write_text(dir / (key + ".xml"), xml);
+    write_text(dir / "request.xml", p.xml);
+    interop::ImportResult imp = interop::import_uxas(dir.string(), m.o.import);
+    for (const std::string& w : imp.warnings) log(fmt::format("{}: warning: {}", name, w));
+    mission::Scenario s = std::move(imp.scenario);
+    if (!m.o.travel.empty()) {
+      s.travel = m.o.travel == "euclid"       ? mission::TravelModel::Euclid
+                 : m.o.travel == "visibility" ? mission::TravelModel::Visibility
+                                              : mission::TravelModel::Dubins;
+    }
+    Current c;
+    c.request = p.number;
+    c.mission = std::make_unique<mission::Mission>(std::move(s));
+    const mission::Scenario& sc = c.mission->scenario();
+    c.problem = std::make_unique<schedule::Problem>(schedule::bind(*c.mission, m.o.objective.value_or(sc.objective), sc.dot));
+    std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
+    schedule::SolveResult r = planner->solve(*c.problem, {}, budget(m.o));
+    if (!r.plan) {
+      ++counters_.failures;
+      log(fmt::format("{}: no plan ({}{}); no response sent", name, schedule::to_string(r.status),
+                      r.message.empty() ? "" : ": " + r.message));
+      return std::nullopt;
+    }
+    const std::vector<std::string> errs = schedule::verify(*c.problem, *r.plan);
+    if (!errs.empty()) {
+      ++counters_.failures;
+      log(fmt::format("{}: internal error: the {} plan fails verification ({}); no response sent", name, r.plan->method,
+                      errs.front()));
+      return std::nullopt;
+    }
+    c.plan = *r.plan;
+    for (const auto& [id, t] : m.state_time)
+      if (c.mission->vehicle_index(std::to_string(id)) >= 0) c.t0_ms = std::max(c.t0_ms, t);
+    const std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
+    m.next_command += static_cast<long long>(c.plan.vehicles.size());
+    write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
+    write_text(dir / "response.xml", xml);
+    std::string frame = frame_response(xml);
+    ++counters_.responses;
+    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; AutomationResponse sent ({}/response.xml)",
+                    name, sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
+                    dir.string()));
+    m.current = std::move(c);
+    return frame;
+  } catch (const std::exception& e) {
+    // Bad messages (located by the import: file, line:column, element) or
+    // a spec that does not bind: this request fails, the service goes on.
+    ++counters_.failures;
+    log(fmt::format("{} ({}): {}; no response sent", name, p.where, e.what()));
+    return std::nullopt;
+  }
+}
+
+// Vehicles removed from the team: the rest of the current plan replanned
+// from where the plan has the others now (replan/), verified whole, and the
+// part still to fly sent.
+std::optional<std::string> Service::replan_lost(const std::vector<long long>& ids, const std::string& where) {
+  Impl& m = *impl_;
+  if (!m.current) return std::nullopt;
+  Current& c = *m.current;
+  std::vector<long long> hit;
+  for (long long id : ids) {
+    const std::string v = std::to_string(id);
+    if (c.mission->vehicle_index(v) >= 0 && !c.lost.count(v)) hit.push_back(id);
+  }
+  if (hit.empty()) return std::nullopt;
+  long long now = c.t0_ms;
+  for (const auto& [id, t] : m.state_time)
+    if (c.mission->vehicle_index(std::to_string(id)) >= 0) now = std::max(now, t);
+  replan::Request rq;
+  rq.at = static_cast<double>(std::max(0LL, now - c.t0_ms)) / 1000.0;
+  rq.plan_source = fmt::format("the plan of request {}", c.request);
+  rq.states.source = where;
+  std::set<std::string> lost = c.lost;
+  for (long long id : hit) lost.insert(std::to_string(id));
+  for (const std::string& v : lost) {
+    replan::VehicleState st;
+    st.id = v;
+    st.lost = true;
+    st.where = where;
+    rq.states.vehicles.push_back(st);
+  }
+  const std::string name = fmt::format("request {}: vehicles {} lost at {:.1f} s", c.request, join(hit), rq.at);
+  ++counters_.replans;
+  try {
+    std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
+    replan::Outcome r = replan::replan(*c.problem, c.plan, rq, *planner, {}, budget(m.o));
+    for (const std::string& note : r.notes) log(fmt::format("{}: note: {}", name, note));
+    if (!r.plan) {
+      ++counters_.failures;
+      log(fmt::format("{}: no new plan ({}{}); nothing sent", name, schedule::to_string(r.status),
+                      r.message.empty() ? "" : ": " + r.message));
+      return std::nullopt;
+    }
+    const std::vector<std::string> errs = schedule::verify(*c.problem, *r.plan);
+    if (!errs.empty()) {
+      ++counters_.failures;
+      log(fmt::format("{}: internal error: the replanned plan fails verification ({}); nothing sent", name, errs.front()));
+      return std::nullopt;
+    }
+    c.plan = *r.plan;
+    c.lost = lost;
+    const schedule::Plan future = future_of(c.plan, rq.at, c.lost);
+    const std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
+    m.next_command += static_cast<long long>(future.vehicles.size());
+    ++counters_.responses;
+    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; AutomationResponse sent for {} vehicles", name,
+                    schedule::to_string(c.plan.status), c.plan.cost, future.vehicles.size()));
+    return frame_response(xml);
+  } catch (const std::exception& e) {
+    ++counters_.failures;
+    log(fmt::format("{}: {}; nothing sent", name, e.what()));
+    return std::nullopt;
+  }
+}
+
+void Service::preload(const std::string& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw mission::InputError(dir, "not a folder (expected a folder of LMCP XML messages)");
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file(ec) && it->path().extension() == ".xml") files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    pugi::xml_document doc;
+    const pugi::xml_parse_result r = doc.load_file(f.c_str());
+    if (!r) throw mission::InputError(f.string(), fmt::format("malformed XML at byte {}: {}", r.offset, r.description()));
+    for (pugi::xml_node n : doc.children()) {
+      if (n.type() != pugi::node_element) continue;
+      std::ostringstream out;
+      n.print(out, "  ");
+      handle(n.name(), out.str(), f.string());
+    }
+  }
+}
+
+}  // namespace spaplan::service

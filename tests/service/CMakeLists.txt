@@ -1,0 +1,3 @@
+spaplan_add_test(test_service
+  SOURCES test_service.cpp
+  LIBS spaplan::service spaplan::interop spaplan::bnb fmt::fmt)

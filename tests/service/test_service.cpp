@@ -1,0 +1,346 @@
+// `spaplan serve`'s planner on the bus: the Service fed frames directly,
+// and the TCP client against an in-process fake LMCP server on loopback.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "spaplan/bnb/planners.hpp"
+#include "spaplan/interop/lmcp.hpp"
+#include "spaplan/interop/lmcp_wire.hpp"
+#include "spaplan/interop/uxas.hpp"
+#include "spaplan/mission/mission.hpp"
+#include "spaplan/schedule/problem.hpp"
+#include "spaplan/service/service.hpp"
+
+using namespace spaplan;
+namespace fs = std::filesystem;
+namespace lmcp = interop::lmcp;
+
+namespace {
+
+const std::string kExample = std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/uxas/assign-tasks";
+constexpr long long kNodes = 5000;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string frame_of(const std::string& xml) {
+  return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(xml), lmcp::full_name_of(xml)));
+}
+
+// The example's messages as frames: (file name, frame), request last.
+std::vector<std::pair<std::string, std::string>> example_frames() {
+  std::vector<std::pair<std::string, std::string>> out, request;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(kExample))
+    if (e.path().extension() == ".xml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& p : files) {
+    const std::string xml = slurp(p);
+    (xml.find("<AutomationRequest") != std::string::npos ? request : out).emplace_back(p.filename().string(), frame_of(xml));
+  }
+  REQUIRE(request.size() == 1);
+  out.push_back(request.front());
+  return out;
+}
+
+struct Logged {
+  std::vector<std::string> lines;
+  bool has(const std::string& s) const {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(s) != std::string::npos; });
+  }
+};
+
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("spaplan-service-test-" + std::to_string(::getpid()));
+  Scratch() { fs::remove_all(dir); }
+  ~Scratch() {
+    if (std::getenv("SPAPLAN_TEST_LOG")) return;  // kept to look at
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+service::Options options(Logged& log, const Scratch& s) {
+  service::Options o;
+  o.make_planner = [] { return std::make_unique<bnb::BnbPlanner>(); };
+  o.time_limit = 60;
+  o.node_limit = kNodes;
+  o.work_dir = s.dir.string();
+  o.log = [&log](const std::string& l) {
+    log.lines.push_back(l);
+    if (std::getenv("SPAPLAN_TEST_LOG")) std::fprintf(stderr, "%s\n", l.c_str());
+  };
+  o.retry_min = 0.05;
+  o.retry_max = 0.2;
+  return o;
+}
+
+// The AutomationResponses among frames.
+std::vector<std::string> responses(const std::vector<std::string>& frames) {
+  std::vector<std::string> out;
+  lmcp::FrameReader r;
+  for (const std::string& f : frames) r.feed(f);
+  std::string err;
+  while (auto f = r.next(&err)) {
+    const lmcp::Decoded d = lmcp::unpack(f->payload);
+    REQUIRE(d.type == "AutomationResponse");
+    out.push_back(d.xml);
+  }
+  REQUIRE(err.empty());
+  return out;
+}
+
+// What `spaplan solve DIR --lmcp` writes, with the same planner and budget,
+// for the folder the service kept of a request (the messages as they came
+// over the wire: real32 fields are floats there, so a zone's corners may
+// differ from the XML files' in the last bits, and so may a plan).
+std::string solved_directly(const fs::path& dir) {
+  const mission::Scenario s = interop::import_uxas(dir.string()).scenario;
+  mission::Mission m(s);
+  const schedule::Problem p = schedule::bind(m, s.objective, s.dot);
+  bnb::BnbPlanner planner;
+  const schedule::SolveResult r =
+      planner.solve(p, {}, schedule::Termination::time_limit(60) | schedule::Termination::node_limit(kNodes));
+  REQUIRE(r.plan);
+  return interop::write_automation_response(s, *r.plan);
+}
+
+std::string remove_entities(long long id) {
+  return frame_of("<RemoveEntities Series=\"CMASI\"><EntityList><int64>" + std::to_string(id) +
+                  "</int64></EntityList></RemoveEntities>");
+}
+
+}  // namespace
+
+TEST_CASE("a request on the wire gets the plan `solve` makes of the same messages", "[service]") {
+  Logged log;
+  Scratch scratch;
+  service::Service svc(options(log, scratch));
+  CHECK(svc.connected().empty());
+  std::string stream;
+  for (const auto& [name, frame] : example_frames()) stream += frame;
+  const std::vector<std::string> out = responses(svc.receive_bytes(stream));
+  REQUIRE(out.size() == 1);
+  // Bit for bit what `solve` makes of the folder the service kept.
+  CHECK(out.front() == lmcp::unpack(lmcp::pack(solved_directly(scratch.dir / "request-1"))).xml);
+  CHECK(interop::parse_automation_response(out.front()).size() == 2);
+  CHECK(svc.counters().responses == 1);
+  CHECK(svc.counters().bad_frames == 0);
+  // Kept for reproducing: the messages as a folder, the plan and the answer.
+  CHECK(fs::exists(scratch.dir / "request-1" / "request.xml"));
+  CHECK(fs::exists(scratch.dir / "request-1" / "response.xml"));
+  CHECK(log.has("request 1: 2 vehicles, 6 tasks"));
+}
+
+TEST_CASE("bad frames and bad messages are logged with their place and skipped; the request is still answered", "[service]") {
+  Logged log;
+  Scratch scratch;
+  service::Service svc(options(log, scratch));
+  svc.connected();
+  const auto frames = example_frames();
+  std::string corrupt_frame = frames[0].second;
+  corrupt_frame[corrupt_frame.size() / 2] ^= 0x11;  // sentinel checksum wrong
+  // A frame that checks, around an LMCP message that does not.
+  std::string bad_lmcp = lmcp::pack(R"(<RemoveTasks Series="CMASI"><TaskList><int64>99</int64></TaskList></RemoveTasks>)");
+  bad_lmcp[4] = 0x7f;  // size field wrong
+  const std::string bad_message = lmcp::sentinel(lmcp::lmcp_frame(bad_lmcp, "afrl.cmasi.RemoveTasks"));
+  // An object of a series this tool does not know.
+  std::string unknown = lmcp::pack(R"(<SessionStatus Series="CMASI"/>)");
+  unknown[8 + 1] = 'X';
+  unknown.replace(unknown.size() - 4, 4, std::string(4, '\0'));
+  const std::string unknown_frame = lmcp::sentinel(lmcp::lmcp_frame(unknown, "xmpl.Thing"));
+
+  std::string stream = "hello" + corrupt_frame + bad_message + unknown_frame;
+  for (const auto& [name, frame] : frames) stream += frame;
+  std::vector<std::string> sent;
+  // Fed in small pieces, as TCP may deliver it.
+  for (std::size_t at = 0; at < stream.size(); at += 97)
+    for (std::string& s : svc.receive_bytes(std::string_view(stream).substr(at, 97))) sent.push_back(std::move(s));
+  CHECK(responses(sent).size() == 1);
+  CHECK(svc.counters().bad_frames == 2);  // the noise, the corrupt frame
+  CHECK(svc.counters().bad_messages == 1);
+  CHECK(log.has("stream byte 0: 5 bytes outside any frame"));
+  CHECK(log.has("stream byte 5: bad frame: checksum"));
+  CHECK(log.has(fmt::format("frame at stream byte {} (afrl.cmasi.RemoveTasks): bad LMCP message: byte 4:", 5 + corrupt_frame.size())));
+  CHECK(log.has("series XMASI type 46 (xmpl.Thing) are not known to this tool"));
+}
+
+TEST_CASE("a request waits for its vehicles' states, a lost vehicle replans the rest", "[service]") {
+  Logged log;
+  Scratch scratch;
+  service::Service svc(options(log, scratch));
+  svc.connected();
+  auto frames = example_frames();
+  // The request first, then the rest.
+  std::rotate(frames.rbegin(), frames.rbegin() + 1, frames.rend());
+  std::vector<std::string> sent;
+  for (const auto& [name, frame] : frames)
+    for (std::string& s : svc.receive_bytes(frame)) sent.push_back(std::move(s));
+  REQUIRE(responses(sent).size() == 1);
+  CHECK(log.has("request 1 waits for the configuration and state of vehicles"));
+  const auto first = interop::parse_automation_response(responses(sent).front());
+  REQUIRE(first.size() == 2);
+
+  // Vehicle 1 is lost: the other is sent the rest, with its tasks.
+  const std::vector<std::string> out = responses(svc.receive_bytes(remove_entities(first[0].vehicle_id)));
+  REQUIRE(out.size() == 1);
+  const auto again = interop::parse_automation_response(out.front());
+  REQUIRE(again.size() == 1);
+  CHECK(again[0].vehicle_id == first[1].vehicle_id);
+  CHECK(svc.counters().replans == 1);
+  CHECK(log.has("replanned"));
+  // Removing it again changes nothing.
+  CHECK(svc.receive_bytes(remove_entities(first[0].vehicle_id)).empty());
+}
+
+TEST_CASE("preloaded messages are answered on connecting", "[service]") {
+  Logged log;
+  Scratch scratch;
+  service::Service svc(options(log, scratch));
+  svc.preload(kExample);
+  REQUIRE(responses(svc.connected()).size() == 1);
+  CHECK_THROWS_AS(svc.preload(kExample + "/nothing-here"), mission::InputError);
+}
+
+// ------------------------------------------------------------ TCP
+
+namespace {
+
+// A one-shot LMCP server on loopback: listen, and run a script per
+// connection.
+class FakeServer {
+ public:
+  FakeServer() {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    REQUIRE(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    REQUIRE(::listen(fd_, 4) == 0);
+    socklen_t len = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+  }
+  ~FakeServer() { ::close(fd_); }
+  int port() const { return port_; }
+  // A client, within 30 s (else -1).
+  int accept() {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, 30000) != 1) return -1;
+    return ::accept(fd_, nullptr, nullptr);
+  }
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+};
+
+void send_all(int fd, const std::string& s) {
+  std::size_t at = 0;
+  while (at < s.size()) {
+    const ssize_t n = ::send(fd, s.data() + at, s.size() - at, MSG_NOSIGNAL);
+    if (n <= 0) return;
+    at += static_cast<std::size_t>(n);
+  }
+}
+
+// Reads until one AutomationResponse frame has arrived (30 s at most).
+std::optional<std::string> read_response(int fd, lmcp::FrameReader& r) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  char buf[4096];
+  while (std::chrono::steady_clock::now() < until) {
+    std::string err;
+    if (auto f = r.next(&err)) return lmcp::unpack(f->payload).xml;
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) != 1) continue;
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) return std::nullopt;
+    r.feed(std::string_view(buf, static_cast<std::size_t>(n)));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("serve over TCP: survives a disconnect mid-frame, keeps its state, answers and replans", "[service][tcp]") {
+  Logged log;
+  Scratch scratch;
+  FakeServer server;
+  const auto frames = example_frames();
+  std::vector<std::string> got;
+  std::thread script([&] {
+    // Connection 1: half of the messages, then a frame cut in the middle.
+    int c = server.accept();
+    if (c < 0) return;
+    for (std::size_t k = 0; k < frames.size() / 2; ++k) send_all(c, frames[k].second);
+    send_all(c, frames[frames.size() / 2].second.substr(0, 20));
+    ::close(c);
+    // Connection 2: the rest, the answer, a lost vehicle, the new answer.
+    c = server.accept();
+    if (c < 0) return;
+    for (std::size_t k = frames.size() / 2; k < frames.size(); ++k) send_all(c, frames[k].second);
+    lmcp::FrameReader r;
+    if (auto a = read_response(c, r)) {
+      got.push_back(*a);
+      const auto cmds = interop::parse_automation_response(*a);
+      send_all(c, remove_entities(cmds.front().vehicle_id));
+      if (auto b = read_response(c, r)) got.push_back(*b);
+    }
+    ::close(c);
+  });
+  service::Options o = options(log, scratch);
+  o.host = "127.0.0.1";
+  o.port = server.port();
+  o.max_connections = 2;
+  service::Service svc(o);
+  CHECK(service::run(svc, o) == 0);
+  script.join();
+  REQUIRE(got.size() == 2);
+  CHECK(got[0] == lmcp::unpack(lmcp::pack(solved_directly(scratch.dir / "request-1"))).xml);
+  CHECK(interop::parse_automation_response(got[1]).size() == 1);
+  CHECK(svc.counters().connections == 2);
+  CHECK(log.has("connection 1: closed by the server"));
+  CHECK(log.has("connected to 127.0.0.1:"));
+}
+
+TEST_CASE("serve retries a server that is not there, and stops when told", "[service][tcp]") {
+  Logged log;
+  Scratch scratch;
+  int port = 0;
+  {
+    FakeServer gone;  // a port nobody listens on once it is closed
+    port = gone.port();
+  }
+  std::atomic<bool> stop{false};
+  service::Options o = options(log, scratch);
+  o.host = "127.0.0.1";
+  o.port = port;
+  o.stop = &stop;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    stop = true;
+  });
+  CHECK(service::run(o) == 0);
+  stopper.join();
+  CHECK(log.has("cannot connect to 127.0.0.1:"));
+  CHECK(log.has("retrying in"));
+}
