@@ -59,3 +59,10 @@ spaplan_cli_test(solve_dubins_through_point EXIT 0 ARGS solve ${DATA}/ef-dubins.
                  OUT_REGEX "status optimal\ncost 105\\.3  lower bound 105\\.3")
 spaplan_cli_test(solve_dubins_greedy_bound EXIT 0 ARGS solve ${DATA}/ef-dubins.json --method greedy
                  OUT_REGEX "lower bound (10[0-5]\\.[0-9]|[0-9]?[0-9]\\.[0-9]) ")
+
+# `serve`: bad options and a missing message folder are bad input (exit 2)
+# before any connection (tests/service/ runs it against a fake server).
+spaplan_cli_test(serve_bad_port EXIT 2 ARGS serve --port 70000)
+spaplan_cli_test(serve_nan_time_limit EXIT 2 ARGS serve --time-limit nan)
+spaplan_cli_test(serve_missing_messages EXIT 2 ARGS serve --messages does-not-exist
+                 ERR "error: does-not-exist: not a folder (expected a folder of LMCP XML messages)")
