@@ -81,9 +81,11 @@ struct Current {
   std::set<std::string> lost;
 };
 
-// The part of a plan from time `at` on, for the vehicles that fly it: the
-// waypoints from `at` (a vehicle past its last one holds there). Vehicles
-// that are lost, or have nothing left to fly, get no command.
+// The part of a plan from time `at` on: each vehicle's waypoints from `at`
+// (one past its last waypoint holds there). Every vehicle that flies gets
+// a command, also one with nothing new, so that none keeps flying an old
+// command to objectives the replan gave to another. Lost vehicles and
+// vehicles without waypoints get none.
 schedule::Plan future_of(const schedule::Plan& p, double at, const std::set<std::string>& lost) {
   schedule::Plan f = p;
   f.vehicles.clear();
@@ -93,9 +95,6 @@ schedule::Plan future_of(const schedule::Plan& p, double at, const std::set<std:
     v.waypoints.clear();
     for (const schedule::Waypoint& w : vp.waypoints)
       if (w.t >= at - 1e-9) v.waypoints.push_back(w);
-    const bool more = std::any_of(vp.schedule.begin(), vp.schedule.end(),
-                                  [&](const schedule::ScheduledObjective& o) { return o.start >= at - 1e-9; });
-    if (!more) continue;
     if (v.waypoints.empty()) v.waypoints.push_back(vp.waypoints.back());
     f.vehicles.push_back(std::move(v));
   }
@@ -113,6 +112,8 @@ struct Service::Impl {
   std::optional<Current> current;
   long long next_command = 1;
   int requests = 0;
+  std::map<long long, long long> sent;  // CommandID -> vehicle, of every command sent
+  std::set<long long> flying;           // commands a vehicle has reported flying
   bool online = false;  // requests are planned once connected (not while preloading)
   std::set<std::string> skip_logged;
 };
@@ -141,7 +142,14 @@ std::vector<std::string> Service::receive_bytes(std::string_view bytes) {
     std::string err;
     std::optional<lmcp::Frame> f = impl_->reader.next(&err);
     if (f) {
-      for (std::string& s : receive(*f)) out.push_back(std::move(s));
+      try {
+        for (std::string& s : receive(*f)) out.push_back(std::move(s));
+      } catch (const std::exception& e) {
+        // Not expected (receive logs bad input itself); never fatal.
+        ++counters_.bad_messages;
+        log(fmt::format("connection {}, frame at stream byte {}: internal error: {}; skipped", counters_.connections,
+                        f->offset, e.what()));
+      }
     } else if (!err.empty()) {
       ++counters_.bad_frames;
       log(fmt::format("connection {}, {}", counters_.connections, err));
@@ -213,7 +221,15 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
   if (type == "AirVehicleConfiguration") {
     keep(type, "ID");
   } else if (type == "AirVehicleState") {
-    if (auto id = keep(type, "ID")) m.state_time[*id] = integer_child(n, "Time").value_or(0);
+    if (auto id = keep(type, "ID")) {
+      m.state_time[*id] = integer_child(n, "Time").value_or(0);
+      // The simulator's word that a command was taken up.
+      const long long cmd = integer_child(n, "CurrentCommand").value_or(0);
+      auto it = m.sent.find(cmd);
+      if (it != m.sent.end() && it->second == *id && m.flying.insert(cmd).second) {
+        log(fmt::format("vehicle {} flies command {} (waypoint {})", *id, cmd, integer_child(n, "CurrentWaypoint").value_or(0)));
+      }
+    }
   } else if (type == "KeepOutZone" || type == "KeepInZone") {
     keep(type, "ZoneID");
   } else if (type == "OperatingRegion") {
@@ -364,7 +380,7 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     for (const auto& [id, t] : m.state_time)
       if (c.mission->vehicle_index(std::to_string(id)) >= 0) c.t0_ms = std::max(c.t0_ms, t);
     const std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
-    m.next_command += static_cast<long long>(c.plan.vehicles.size());
+    for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
     std::string frame = frame_response(xml);
@@ -434,7 +450,7 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     c.lost = lost;
     const schedule::Plan future = future_of(c.plan, rq.at, c.lost);
     const std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
-    m.next_command += static_cast<long long>(future.vehicles.size());
+    for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     ++counters_.responses;
     log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; AutomationResponse sent for {} vehicles", name,
                     schedule::to_string(c.plan.status), c.plan.cost, future.vehicles.size()));

@@ -198,6 +198,13 @@ TEST_CASE("a request waits for its vehicles' states, a lost vehicle replans the 
   CHECK(log.has("request 1 waits for the configuration and state of vehicles"));
   const auto first = interop::parse_automation_response(responses(sent).front());
   REQUIRE(first.size() == 2);
+  // The simulator reports vehicle 1 flying its command: logged.
+  std::string state = slurp(kExample + "/AirVehicleState_V1.xml");
+  const auto at = state.find("<CurrentCommand>0</CurrentCommand>");
+  REQUIRE(at != std::string::npos);
+  state.replace(at, 34, fmt::format("<CurrentCommand>{}</CurrentCommand>", first[0].command_id));
+  CHECK(svc.receive_bytes(frame_of(state)).empty());
+  CHECK(log.has(fmt::format("vehicle {} flies command {}", first[0].vehicle_id, first[0].command_id)));
 
   // Vehicle 1 is lost: the other is sent the rest, with its tasks.
   const std::vector<std::string> out = responses(svc.receive_bytes(remove_entities(first[0].vehicle_id)));

@@ -87,7 +87,7 @@ std::string sentinel(const Frame& f);
 // resumes at the next sentinel. Bytes outside frames are skipped too.
 class FrameReader {
  public:
-  explicit FrameReader(std::size_t max_frame = 64u << 20) : max_(max_frame) {}
+  explicit FrameReader(std::size_t max_frame = 16u << 20) : max_(max_frame) {}
   void feed(std::string_view bytes);
   // The next complete frame, if any; an error is returned (and the bad
   // bytes dropped) through `error` with no frame.
