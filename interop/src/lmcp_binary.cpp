@@ -411,7 +411,7 @@ std::string pack(const std::string& xml_text, const std::string& source) {
   return m;
 }
 
-std::vector<std::string> known_types() { return schema::names("CMASI"); }
+std::vector<std::string> known_types(const std::string& series) { return schema::names(series); }
 
 std::string full_name_of(const std::string& xml_text, const std::string& source) {
   const xml::File f = xml::File::parse(xml_text, source);

@@ -145,6 +145,73 @@ const SeriesText kCmasi = {
     },
 };
 
+// IMPACT 14: its types refer to CMASI's by name (a name not defined here
+// is CMASI's; "CMASI/Name" says so outright).
+const SeriesText kImpact = {
+    "IMPACT",
+    "afrl.impact",
+    14,
+    {
+        "AreaSearchPattern Spiral Sector Sweep",
+        "PowerPlant Gasoline JP5 JP8 FuelCell Hybrid Electric",
+        "AreaActionOptions Created Destroyed Modified",
+        "ImpactPayloadType Unknown EO FLIR MWIR LFIR Track Tag Megaphone Siren SearchLight FiftyCal M240B Flashbang "
+        "TearGas Taser HeatBeam SEGM CommRelay GMTI LaserDesignator LWIR",
+    },
+    {
+        "PowerConfiguration : PayloadConfiguration | NominalPowerConfiguration:PowerPlant=Gasoline",
+        "RadioConfiguration : PayloadConfiguration | Range:real32=1500 RallyPoint:Location3D=null Timeout:int64=120000",
+        "RadioTowerConfiguration : EntityConfiguration | Position:Location3D Range:real32=1500 Enabled:bool=true",
+        "RadioState : PayloadState | Enabled:bool=true InRange:bool",
+        "RadioTowerState : EntityState | Enabled:bool=true",
+        "ImpactPayloadConfiguration : PayloadConfiguration | AvailablePayloads:ImpactPayloadType[]",
+        "DeployImpactPayload : VehicleAction | VehicleID:int64 DeployedPayload:ImpactPayloadType TargetEntityID:int64",
+        "PowerPlantState : PayloadState | ActivePowerPlant:PowerPlant=Gasoline",
+        "BatchRoutePlanRequest | RequestID:int64 Vehicles:int64[] TaskList:int64[] OperatingRegion:int64 "
+        "ComputeTaskToTaskTiming:bool ComputeInterTaskToTaskTiming:bool InterTaskPercentage:real32[]",
+        "BatchRoutePlanResponse | ResponseID:int64 VehicleTiming:TaskTimingPair[]",
+        "TaskTimingPair | VehicleID:int64 InitialTaskID:int64 InitialTaskPercentage:real32 DestinationTaskID:int64 "
+        "TimeToGo:int64",
+        "BatchSummaryRequest | RequestID:int64 Vehicles:int64[] TaskList:int64[] TaskRelationships:string "
+        "InterTaskPercentage:real32[] OperatingRegion:int64",
+        "BatchSummaryResponse | ResponseID:int64 Summaries:TaskSummary[]",
+        "TaskSummary | TaskID:int64 PerformingVehicles:VehicleSummary[] BestEffort:real32=100",
+        "VehicleSummary | VehicleID:int64 DestinationTaskID:int64 InitialTaskID:int64 InitialTaskPercentage:real32 "
+        "EstimateTimeToTaskPercentage:int64 TimeToArrive:int64 TimeOnTask:int64 EnergyRemaining:real32 "
+        "BeyondCommRange:bool ConflictsWithROZ:bool ROZIDs:int64[] WaypointList:Waypoint[] FirstWaypoint:int64",
+        "SpeedAltPair | VehicleID:int64 TaskID:int64 Speed:real32 Altitude:real32 AltitudeType:AltitudeType=AGL",
+        "ImpactAutomationRequest | RequestID:int64 TrialRequest:AutomationRequest "
+        "OverridePlanningConditions:SpeedAltPair[] PlayID:int64 SolutionID:int64 Sandbox:bool",
+        "ImpactAutomationResponse | ResponseID:int64 TrialResponse:AutomationResponse PlayID:int64 SolutionID:int64 "
+        "Sandbox:bool Summaries:TaskSummary[]",
+        "PointOfInterest | PointID:int64 Location:Location3D PointAction:AreaActionOptions=Created PointLabel:string "
+        "BackgroundBehaviorPoint:bool",
+        "LineOfInterest | LineID:int64 Line:Location3D[] LineAction:AreaActionOptions=Created LineLabel:string "
+        "BackgroundBehaviorLine:bool",
+        "AreaOfInterest | AreaID:int64 Area:AbstractGeometry AreaAction:AreaActionOptions=Created AreaLabel:string "
+        "BackgroundBehaviorArea:bool",
+        "ImpactPointSearchTask : SearchTask | SearchLocationID:int64 SearchLocation:Location3D=null "
+        "StandoffDistance:real32 ViewAngleList:Wedge[] DesiredAction:LoiterAction=null",
+        "PatternSearchTask : SearchTask | SearchLocationID:int64 SearchLocation:Location3D=null "
+        "Pattern:AreaSearchPattern=Spiral Extent:real32",
+        "AngledAreaSearchTask : SearchTask | SearchAreaID:int64 SweepAngle:real32 StartPoint:Location3D=null",
+        "ImpactLineSearchTask : SearchTask | LineID:int64 ViewAngleList:Wedge[] UseInertialViewAngles:bool",
+        "WatchTask : SearchTask | WatchedEntityID:int64",
+        "MultiVehicleWatchTask : SearchTask | WatchedEntityID:int64 NumberVehicles:byte=1",
+        "CommRelayTask : Task | SupportedEntityID:int64 DestinationLocation:CMASI/Location3D=null TowerID:int64",
+        "CordonTask : Task | CordonLocation:CMASI/Location3D StandoffDistance:real32=100",
+        "BlockadeTask : Task | BlockedEntityID:int64 StandoffDistance:real32 NumberVehicles:byte=1 "
+        "ProtectedLocation:CMASI/Location3D=null",
+        "EscortTask : SearchTask | SupportedEntityID:int64 RouteID:int64 PrescribedWaypoints:CMASI/Waypoint[] "
+        "StandoffDistance:real32=100",
+        "ConfigurationRequest | VehicleID:int64[]",
+        "WaterReport | Area:AbstractGeometry CurrentSpeed:real32 CurrentDirection:real32 WaveDirection:real32 "
+        "WaveHeight:real32",
+        "WaterZone : CMASI/AbstractZone |",
+        "PayloadDropTask : Task | DropLocation:Location3D BDALocation:Location3D",
+    },
+};
+
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
   std::vector<std::string> out;
@@ -171,7 +238,7 @@ struct Series {
 
 // Builds a series from its text; a mistake in the table is a bug, so it
 // throws std::logic_error (caught by every test that touches the codec).
-std::unique_ptr<Series> build(const SeriesText& t) {
+std::unique_ptr<Series> build(const SeriesText& t, const std::vector<const Series*>& deps) {
   auto s = std::make_unique<Series>();
   s->name = t.name;
   s->id = series_id(t.name);
@@ -223,19 +290,44 @@ std::unique_ptr<Series> build(const SeriesText& t) {
     s->by_name[d->name] = d.get();
     s->types.push_back(std::move(d));
   }
-  // Resolve names, then lay out the inherited fields.
+  // Resolve names (here first, then in the series this one builds on),
+  // then lay out the inherited fields.
+  std::vector<const Series*> scope{s.get()};
+  scope.insert(scope.end(), deps.begin(), deps.end());
+  // "Name" or "SERIES/Name" -> the series to search and the bare name.
+  auto split = [](const std::string& ref) {
+    const auto slash = ref.find('/');
+    return slash == std::string::npos ? std::pair{std::string(), ref} : std::pair{ref.substr(0, slash), ref.substr(slash + 1)};
+  };
+  auto struct_named = [&](const std::string& ref) -> const TypeDef* {
+    const auto [series, name] = split(ref);
+    for (const Series* x : scope)
+      if (series.empty() || x->name == series)
+        if (auto it = x->by_name.find(name); it != x->by_name.end()) return it->second;
+    return nullptr;
+  };
+  auto enum_named = [&](const std::string& ref) -> const EnumDef* {
+    const auto [series, name] = split(ref);
+    for (const Series* x : scope)
+      if (series.empty() || x->name == series)
+        if (auto it = x->enums.find(name); it != x->enums.end()) return it->second.get();
+    return nullptr;
+  };
   for (std::size_t k = 0; k < s->types.size(); ++k) {
     TypeDef& d = *s->types[k];
-    if (!parents[k].empty()) d.parent = s->by_name.at(parents[k]);
+    if (!parents[k].empty()) {
+      d.parent = struct_named(parents[k]);
+      if (!d.parent) throw std::logic_error(fmt::format("LMCP schema: {} extends unknown {}", d.name, parents[k]));
+    }
     for (FieldDef& f : d.own) {
       if (auto p = primitives().find(f.ref); p != primitives().end()) {
         f.kind = p->second;
-      } else if (auto e = s->enums.find(f.ref); e != s->enums.end()) {
+      } else if (const EnumDef* e = enum_named(f.ref)) {
         f.kind = Kind::Enum;
-        f.en = e->second.get();
-      } else if (auto o = s->by_name.find(f.ref); o != s->by_name.end()) {
+        f.en = e;
+      } else if (const TypeDef* o = struct_named(f.ref)) {
         f.kind = Kind::Object;
-        f.object = o->second;
+        f.object = o;
         f.null_default = f.default_text == "null";
         f.default_text.clear();
       } else {
@@ -255,13 +347,18 @@ std::unique_ptr<Series> build(const SeriesText& t) {
 const std::vector<std::unique_ptr<Series>>& all_series() {
   static const std::vector<std::unique_ptr<Series>> all = [] {
     std::vector<std::unique_ptr<Series>> v;
-    v.push_back(build(kCmasi));
+    v.push_back(build(kCmasi, {}));
+    v.push_back(build(kImpact, {v.front().get()}));
     return v;
   }();
   return all;
 }
 
-const char* package_of(const std::string& series) { return series == kCmasi.name ? kCmasi.package : ""; }
+const char* package_of(const std::string& series) {
+  for (const SeriesText* t : {&kCmasi, &kImpact})
+    if (series == t->name) return t->package;
+  return "";
+}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // The LMCP object layouts the binary codec knows: the CMASI series, version
-// 3 (the MDM that UxAS and AMASE's lmcplib.jar are generated from). Each
+// 3, and IMPACT, version 14 (the MDMs that UxAS and AMASE's lmcplib.jar
+// are generated from). Each
 // struct lists its own fields; on the wire a struct's inherited fields come
 // first (the base's, then its own). docs/formats.md, "LMCP on the wire".
 #pragma once

@@ -234,6 +234,9 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     keep(type, "ZoneID");
   } else if (type == "OperatingRegion") {
     keep(type, "ID");
+  } else if (type == "PointOfInterest" || type == "LineOfInterest" || type == "AreaOfInterest") {
+    // Named by id by the IMPACT tasks.
+    keep(type, type == "PointOfInterest" ? "PointID" : type == "LineOfInterest" ? "LineID" : "AreaID");
   } else if (n.child("TaskID")) {  // every task type carries its TaskID
     keep("Task", "TaskID");
   } else if (type == "RemoveTasks") {

@@ -2,7 +2,8 @@
 // (test_lmcp_java.cpp): AMASE's own LMCP library (lmcplib.jar) packs and
 // unpacks the same messages.
 //
-//   java LmcpJava pack DIR NAME...   for each CMASI type NAME, an object with
+//   java LmcpJava pack DIR NAME...   for each type NAME (afrl.impact.X, or X
+//                                    for afrl.cmasi.X), an object with
 //                                    every field set (deterministic values,
 //                                    arrays of two items, subtypes in
 //                                    polymorphic fields): DIR/NAME.bin (the
@@ -97,7 +98,8 @@ public class LmcpJava {
       Path dir = Path.of(args[1]);
       for (String name : Arrays.copyOfRange(args, 2, args.length)) {
         counter = name.length();  // values differ between types, the same on every run
-        LMCPObject o = (LMCPObject) Class.forName("afrl.cmasi." + name).getDeclaredConstructor().newInstance();
+        String cls = name.contains(".") ? name : "afrl.cmasi." + name;
+        LMCPObject o = (LMCPObject) Class.forName(cls).getDeclaredConstructor().newInstance();
         fill(o, 0);
         Files.write(dir.resolve(name + ".bin"), LMCPFactory.packMessage(o, true));
         Files.writeString(dir.resolve(name + ".xml"), o.toXML(""));

@@ -88,21 +88,30 @@ std::string frame_of(const std::string& xml) {
 
 }  // namespace
 
-TEST_CASE("lmcplib's frames of every CMASI type decode to its objects, and ours are the same bytes", "[lmcp-java]") {
+TEST_CASE("lmcplib's frames of every CMASI and IMPACT type decode to its objects, and ours are the same bytes",
+          "[lmcp-java]") {
   testing::TempDir out;
-  std::string names;
-  for (const std::string& n : lmcp::known_types()) names += " " + n;
-  REQUIRE(run(java("pack " + shell_quoted(out.str()) + names)) == 0);
-  for (const std::string& n : lmcp::known_types()) {
-    INFO(n);
-    const std::string bin = slurp(out.file(n + ".bin"));
-    const std::string xml = slurp(out.file(n + ".xml"));
+  std::vector<std::string> names;  // full type names
+  std::string args;
+  for (const auto& [series, package] : {std::pair{"CMASI", "afrl.cmasi."}, std::pair{"IMPACT", "afrl.impact."}})
+    for (const std::string& n : lmcp::known_types(series)) {
+      names.push_back(package + n);
+      args += " " + names.back();
+    }
+  REQUIRE(names.size() == 60 + 35);
+  REQUIRE(run(java("pack " + shell_quoted(out.str()) + args)) == 0);
+  for (const std::string& full : names) {
+    INFO(full);
+    const std::string n = full.substr(full.rfind('.') + 1);
+    const std::string bin = slurp(out.file(full + ".bin"));
+    const std::string xml = slurp(out.file(full + ".xml"));
     const lmcp::Frame f = only_frame(bin);
-    CHECK(f.address == "afrl.cmasi." + n);
+    CHECK(f.address == full);
     CHECK(f.content_type == "lmcp");
-    CHECK(f.descriptor == "afrl.cmasi." + n);
+    CHECK(f.descriptor == full);
     const lmcp::Decoded d = lmcp::unpack(f.payload);
     CHECK(d.type == n);
+    CHECK(d.full_name == full);
     CHECK(testing::lmcp_diff_text(xml, d.xml, false) == "");
     // Java's XML packed by us: its very bytes, frame and all.
     CHECK(frame_of(xml) == bin);

@@ -47,8 +47,7 @@ bool known(const std::string& xml) {
   d.load_string(xml.c_str());
   const pugi::xml_node root = d.document_element();
   const pugi::xml_attribute series = root.attribute("Series");
-  if (series && std::string(series.value()) != "CMASI") return false;
-  const auto names = lmcp::known_types();
+  const auto names = lmcp::known_types(series ? series.value() : "CMASI");
   return std::find(names.begin(), names.end(), root.name()) != names.end();
 }
 
