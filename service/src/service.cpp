@@ -68,6 +68,7 @@ struct Pending {
   std::string where;  // "stream byte N" or the file it was read from
   std::vector<long long> entities;
   std::vector<long long> tasks;
+  long long region = 0;  // its OperatingRegion (0: none)
   bool waiting_logged = false;
 };
 
@@ -265,7 +266,10 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     const pugi::xml_node list = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "EntityList"; });
     if (list) p.entities = id_list(list.parent(), "EntityList");
     const pugi::xml_node tasks = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "TaskList"; });
-    if (tasks) p.tasks = id_list(tasks.parent(), "TaskList");
+    if (tasks) {
+      p.tasks = id_list(tasks.parent(), "TaskList");
+      p.region = integer_child(tasks.parent(), "OperatingRegion").value_or(0);
+    }
     log(fmt::format("{}: request {} ({}{})", where, p.number, type,
                     p.entities.empty() ? "" : ", vehicles " + join(p.entities)));
     // A newer request replaces one still waiting for its vehicles or tasks.
@@ -299,14 +303,32 @@ std::vector<std::string> Service::answer_pending() {
     std::vector<long long> missing_tasks;
     for (long long id : p.tasks)
       if (!m.store.count(fmt::format("Task-{}", id))) missing_tasks.push_back(id);
-    if (!missing.empty() || !missing_tasks.empty()) {
+    // Its operating region and the zones that region lists.
+    std::vector<std::string> missing_zones;
+    if (p.region != 0) {
+      auto r = m.store.find(fmt::format("OperatingRegion-{}", p.region));
+      if (r == m.store.end()) {
+        missing_zones.push_back(fmt::format("operating region {}", p.region));
+      } else {
+        pugi::xml_document d;
+        d.load_string(r->second.c_str());
+        for (const char* list : {"KeepInAreas", "KeepOutAreas"})
+          for (long long z : id_list(d.document_element(), list))
+            if (!m.store.count(fmt::format("{}-{}", list == std::string("KeepInAreas") ? "KeepInZone" : "KeepOutZone", z)))
+              missing_zones.push_back(fmt::format("zone {}", z));
+      }
+    }
+    if (!missing.empty() || !missing_tasks.empty() || !missing_zones.empty()) {
       if (!p.waiting_logged) {
         std::vector<std::string> what;
         if (!missing.empty())
           what.push_back(p.entities.empty() ? std::string("the configuration and state of a vehicle")
                                             : "the configuration and state of vehicles " + join(missing));
         if (!missing_tasks.empty()) what.push_back("tasks " + join(missing_tasks));
-        log(fmt::format("request {} waits for {}", p.number, what.size() == 1 ? what[0] : what[0] + " and " + what[1]));
+        for (const std::string& z : missing_zones) what.push_back(z);
+        std::string list;
+        for (std::size_t k = 0; k < what.size(); ++k) list += (k == 0 ? "" : k + 1 == what.size() ? " and " : ", ") + what[k];
+        log(fmt::format("request {} waits for {}", p.number, list));
       }
       p.waiting_logged = true;
       break;
