@@ -78,7 +78,10 @@ struct Current {
   std::unique_ptr<mission::Mission> mission;
   std::unique_ptr<schedule::Problem> problem;
   schedule::Plan plan;
-  long long t0_ms = 0;  // scenario time of the states it started from
+  // Simulator time (ms) when it was sent: the latest state time heard on
+  // the wire then, or, if none had come yet (planned from preloaded
+  // messages), the time of the first one heard after.
+  std::optional<long long> t0_ms;
   std::set<std::string> lost;
 };
 
@@ -108,7 +111,9 @@ struct Service::Impl {
   Options o;
   lmcp::FrameReader reader;
   std::map<std::string, std::string> store;  // "AirVehicleState-400" -> LMCP XML
-  std::map<long long, long long> state_time;  // vehicle -> its last state's Time (ms)
+  std::map<long long, long long> state_time;  // vehicle -> its last state's Time (ms), from the wire
+  std::optional<long long> live_time;         // the latest of those
+  bool preloading = false;
   std::vector<Pending> pending;
   std::optional<Current> current;
   long long next_command = 1;
@@ -223,7 +228,12 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     keep(type, "ID");
   } else if (type == "AirVehicleState") {
     if (auto id = keep(type, "ID")) {
-      m.state_time[*id] = integer_child(n, "Time").value_or(0);
+      if (!m.preloading) {  // a file's Time is not the simulator's clock
+        const long long t = integer_child(n, "Time").value_or(0);
+        m.state_time[*id] = t;
+        m.live_time = std::max(m.live_time.value_or(t), t);
+        if (m.current && !m.current->t0_ms) m.current->t0_ms = t;
+      }
       // The simulator's word that a command was taken up.
       const long long cmd = integer_child(n, "CurrentCommand").value_or(0);
       auto it = m.sent.find(cmd);
@@ -402,8 +412,7 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
       return std::nullopt;
     }
     c.plan = *r.plan;
-    for (const auto& [id, t] : m.state_time)
-      if (c.mission->vehicle_index(std::to_string(id)) >= 0) c.t0_ms = std::max(c.t0_ms, t);
+    c.t0_ms = m.live_time;
     const std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
@@ -437,11 +446,12 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     if (c.mission->vehicle_index(v) >= 0 && !c.lost.count(v)) hit.push_back(id);
   }
   if (hit.empty()) return std::nullopt;
-  long long now = c.t0_ms;
+  const long long t0 = c.t0_ms.value_or(0);
+  long long now = t0;
   for (const auto& [id, t] : m.state_time)
     if (c.mission->vehicle_index(std::to_string(id)) >= 0) now = std::max(now, t);
   replan::Request rq;
-  rq.at = static_cast<double>(std::max(0LL, now - c.t0_ms)) / 1000.0;
+  rq.at = static_cast<double>(std::max(0LL, now - t0)) / 1000.0;
   rq.plan_source = fmt::format("the plan of request {}", c.request);
   rq.states.source = where;
   std::set<std::string> lost = c.lost;
@@ -494,6 +504,11 @@ void Service::preload(const std::string& dir) {
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
     if (it->is_regular_file(ec) && it->path().extension() == ".xml") files.push_back(it->path());
   std::sort(files.begin(), files.end());
+  impl_->preloading = true;
+  struct Done {
+    bool& flag;
+    ~Done() { flag = false; }
+  } done{impl_->preloading};
   for (const fs::path& f : files) {
     pugi::xml_document doc;
     const pugi::xml_parse_result r = doc.load_file(f.c_str());
