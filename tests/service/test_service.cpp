@@ -223,7 +223,23 @@ TEST_CASE("preloaded messages are answered on connecting", "[service]") {
   Scratch scratch;
   service::Service svc(options(log, scratch));
   svc.preload(kExample);
-  REQUIRE(responses(svc.connected()).size() == 1);
+  const std::vector<std::string> first = responses(svc.connected());
+  REQUIRE(first.size() == 1);
+  const auto cmds = interop::parse_automation_response(first.front());
+  REQUIRE(cmds.size() == 2);
+  // The simulator's clock starts with the first state heard after the
+  // answer (the files' Time is not its clock): lost 50 s later.
+  auto state_at = [&](const char* file, long long ms) {
+    std::string st = slurp(kExample + "/" + file);
+    const auto a = st.find("<Time>"), b = st.find("</Time>");
+    REQUIRE(a != std::string::npos);
+    st.replace(a, b - a, "<Time>" + std::to_string(ms));
+    return frame_of(st);
+  };
+  CHECK(svc.receive_bytes(state_at("AirVehicleState_V2.xml", 100000)).empty());
+  CHECK(svc.receive_bytes(state_at("AirVehicleState_V2.xml", 150000)).empty());
+  CHECK(responses(svc.receive_bytes(remove_entities(cmds[0].vehicle_id))).size() == 1);
+  CHECK(log.has(fmt::format("vehicles {} lost at 50.0 s: replanned", cmds[0].vehicle_id)));
   CHECK_THROWS_AS(svc.preload(kExample + "/nothing-here"), mission::InputError);
 }
 
