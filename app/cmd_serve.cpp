@@ -20,6 +20,8 @@ struct ServeArgs {
   std::string objective;
   std::string travel;
   std::string work_dir;
+  std::string uxas_cfg;
+  std::string holds = "ms";
   double time_limit = 10;
   long long node_limit = -1;
   double retry_max = 8;
@@ -48,6 +50,8 @@ int run_serve(const ServeArgs& a) {
   o.max_connections = a.max_connections;
   o.travel = a.travel;
   o.work_dir = a.work_dir;
+  o.import.uxas_cfg = a.uxas_cfg;
+  o.loiter_seconds = a.holds == "seconds";
   if (!a.objective.empty()) o.objective = a.objective == "minmax" ? mission::CostKind::Minmax : mission::CostKind::Cumulative;
   const std::string method = a.method;
   o.make_planner = [method] { return make_planner(method); };
@@ -81,6 +85,9 @@ void add_serve_command(CLI::App& app, Runner& run) {
   cmd->add_option("--port", a->port, "Its TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
   cmd->add_option("--messages", a->messages,
                   "Folder of LMCP XML messages (e.g. a UxAS MessagesToSend) to start from, as if received");
+  cmd->add_option("--uxas-cfg", a->uxas_cfg,
+                  "UxAS configuration (its CostFunction and NumberNodesMaximum), or none (default: the one "
+                  "import-uxas finds for --messages)");
   cmd->add_option("--method", a->method, "Planner")->check(CLI::IsMember(planner_names()))->capture_default_str();
   cmd->add_option("--objective", a->objective, "Cost (default: the imported scenario's)")
       ->check(CLI::IsMember({"cumulative", "minmax"}));
@@ -91,6 +98,11 @@ void add_serve_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--node-limit", a->node_limit, "Also stop each search after N nodes (repeatable answers)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--holds", a->holds,
+                  "Unit of LoiterAction Durations sent: ms (CMASI, as UxAS) or seconds (what AMASE's LoiterControl "
+                  "counts; use it when AMASE flies the plans)")
+      ->check(CLI::IsMember({"ms", "seconds"}))
+      ->capture_default_str();
   cmd->add_option("--work-dir", a->work_dir, "Where each request's messages, plan and response are kept "
                                              "(default: a spaplan-serve folder in the temporary directory)");
   cmd->add_option("--retry-max", a->retry_max, "Longest wait between reconnection attempts, seconds")

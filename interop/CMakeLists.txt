@@ -25,7 +25,13 @@ add_library(spaplan_interop
   src/xml_util.cpp
   src/planar.cpp
   src/uxas_import.cpp
+  src/uxas_messages.cpp
+  src/uxas_zones.cpp
+  src/uxas_fields.cpp
+  src/uxas_tasks.cpp
+  src/uxas_cfg.cpp
   src/lmcp.cpp
+  src/amase.cpp
   src/lmcp_schema.cpp
   src/lmcp_binary.cpp
   src/lmcp_frame.cpp

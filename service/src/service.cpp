@@ -83,6 +83,7 @@ struct Current {
   // messages), the time of the first one heard after.
   std::optional<long long> t0_ms;
   std::set<std::string> lost;
+  std::optional<long long> cfg_nodes;  // the UxAS cfg's NumberNodesMaximum
 };
 
 // The part of a plan from time `at` on: each vehicle's waypoints from `at`
@@ -351,9 +352,15 @@ std::vector<std::string> Service::answer_pending() {
 
 namespace {
 
-schedule::Termination budget(const Options& o) {
+// The planning budget; `cfg_nodes` is the UxAS cfg's NumberNodesMaximum,
+// spaplan's node limit unless --node-limit overrides it (as in `solve`).
+schedule::Termination budget(const Options& o, std::optional<long long> cfg_nodes) {
   schedule::Termination stop = schedule::Termination::time_limit(o.time_limit);
-  if (o.node_limit >= 0) stop = stop | schedule::Termination::node_limit(o.node_limit);
+  if (o.node_limit >= 0) {
+    stop = stop | schedule::Termination::node_limit(o.node_limit);
+  } else if (cfg_nodes && *cfg_nodes >= 0) {
+    stop = stop | schedule::Termination::node_limit(*cfg_nodes);
+  }
   if (o.stop) stop = stop | schedule::Termination::flag(o.stop);
   return stop;
 }
@@ -362,6 +369,21 @@ void write_text(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
   if (!out) throw mission::InputError(p.string(), "cannot write");
+}
+
+// LoiterAction Durations from milliseconds to whole seconds (for AMASE);
+// a negative one (loiter until told) stays.
+std::string durations_in_seconds(const std::string& xml) {
+  pugi::xml_document doc;
+  if (!doc.load_string(xml.c_str())) throw std::logic_error("the AutomationResponse XML does not parse");
+  for (pugi::xpath_node x : doc.select_nodes("//LoiterAction/Duration")) {
+    pugi::xml_text t = x.node().text();
+    const long long ms = t.as_llong();
+    if (ms > 0) t.set(std::llround(static_cast<double>(ms) / 1000.0));
+  }
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
+  return out.str();
 }
 
 std::string frame_response(const std::string& xml) {
@@ -397,7 +419,14 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     const mission::Scenario& sc = c.mission->scenario();
     c.problem = std::make_unique<schedule::Problem>(schedule::bind(*c.mission, m.o.objective.value_or(sc.objective), sc.dot));
     std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
-    schedule::SolveResult r = planner->solve(*c.problem, {}, budget(m.o));
+    c.cfg_nodes = imp.node_limit;
+    if (!imp.cfg_file.empty()) {
+      log(fmt::format("{}: UxAS cfg {}{}", name, imp.cfg_file,
+                      imp.node_limit && *imp.node_limit >= 0 && m.o.node_limit < 0
+                          ? fmt::format(": node limit {} from its NumberNodesMaximum", *imp.node_limit)
+                          : std::string()));
+    }
+    schedule::SolveResult r = planner->solve(*c.problem, {}, budget(m.o, c.cfg_nodes));
     if (!r.plan) {
       ++counters_.failures;
       log(fmt::format("{}: no plan ({}{}); no response sent", name, schedule::to_string(r.status),
@@ -413,7 +442,8 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     }
     c.plan = *r.plan;
     c.t0_ms = m.live_time;
-    const std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
+    std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
+    if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
@@ -467,7 +497,7 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
   ++counters_.replans;
   try {
     std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
-    replan::Outcome r = replan::replan(*c.problem, c.plan, rq, *planner, {}, budget(m.o));
+    replan::Outcome r = replan::replan(*c.problem, c.plan, rq, *planner, {}, budget(m.o, c.cfg_nodes));
     for (const std::string& note : r.notes) log(fmt::format("{}: note: {}", name, note));
     if (!r.plan) {
       ++counters_.failures;
@@ -484,7 +514,8 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     c.plan = *r.plan;
     c.lost = lost;
     const schedule::Plan future = future_of(c.plan, rq.at, c.lost);
-    const std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
+    std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
+    if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     ++counters_.responses;
     log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; AutomationResponse sent for {} vehicles", name,
@@ -504,6 +535,17 @@ void Service::preload(const std::string& dir) {
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
     if (it->is_regular_file(ec) && it->path().extension() == ".xml") files.push_back(it->path());
   std::sort(files.begin(), files.end());
+  // The UxAS cfg that `import-uxas FOLDER` would use (in the folder, or
+  // beside a MessagesToSend) applies to every request, unless given.
+  if (impl_->o.import.uxas_cfg.empty()) {
+    try {
+      const interop::ImportResult r = interop::import_uxas(dir, impl_->o.import);
+      if (!r.cfg_file.empty()) impl_->o.import.uxas_cfg = r.cfg_file;
+    } catch (const mission::InputError& e) {
+      log(fmt::format("{}: not importable as a whole ({}); requests use no UxAS cfg unless --uxas-cfg names one", dir,
+                      e.what()));
+    }
+  }
   impl_->preloading = true;
   struct Done {
     bool& flag;

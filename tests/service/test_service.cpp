@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -241,6 +242,30 @@ TEST_CASE("preloaded messages are answered on connecting", "[service]") {
   CHECK(responses(svc.receive_bytes(remove_entities(cmds[0].vehicle_id))).size() == 1);
   CHECK(log.has(fmt::format("vehicles {} lost at 50.0 s: replanned", cmds[0].vehicle_id)));
   CHECK_THROWS_AS(svc.preload(kExample + "/nothing-here"), mission::InputError);
+}
+
+TEST_CASE("--holds seconds sends LoiterAction Durations in whole seconds, for AMASE", "[service]") {
+  // firefight's plan waits for its synchronized starts: it has holds.
+  const std::string firefight = std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/uxas/firefight";
+  std::vector<std::vector<long long>> durations;
+  for (bool seconds : {false, true}) {
+    Logged log;
+    Scratch scratch;
+    service::Options o = options(log, scratch);
+    o.loiter_seconds = seconds;
+    service::Service svc(o);
+    svc.preload(firefight);
+    const std::vector<std::string> out = responses(svc.connected());
+    REQUIRE(out.size() == 1);
+    std::vector<long long> d;
+    for (const auto& mc : interop::parse_automation_response(out.front()))
+      for (const auto& w : mc.waypoints)
+        if (w.loiter) d.push_back(w.loiter->duration_ms);
+    durations.push_back(d);
+  }
+  REQUIRE(!durations[0].empty());
+  REQUIRE(durations[0].size() == durations[1].size());
+  for (std::size_t k = 0; k < durations[0].size(); ++k) CHECK(durations[1][k] == std::llround(static_cast<double>(durations[0][k]) / 1000.0));
 }
 
 // ------------------------------------------------------------ TCP

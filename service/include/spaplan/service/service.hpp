@@ -35,6 +35,11 @@ struct Options {
   std::optional<mission::CostKind> objective;  // default: the imported scenario's
   std::string travel;                          // "euclid", "visibility", "dubins"; "" keeps the scenario's
   interop::ImportOptions import;
+  // CMASI's LoiterAction.Duration is in milliseconds (UxAS and `solve
+  // --lmcp` write that), but AMASE's LoiterControl counts it in seconds and
+  // would hold 1000 times too long (docs/uxas.md, "Holds"). True: send
+  // Durations in whole seconds, for AMASE.
+  bool loiter_seconds = false;
   // Each request's messages are written to WORK_DIR/request-N/ as LMCP XML
   // and imported from there (`spaplan solve` plans that folder the same).
   std::string work_dir;
