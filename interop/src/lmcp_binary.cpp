@@ -232,7 +232,10 @@ class Encoder {
 
   void value(pugi::xml_node n, const FieldDef& fd, int depth) {
     if (fd.kind != Kind::Object) {
-      primitive(n, n.text().get(), fd);
+      // Files in the wild wrap a value in its type's element
+      // (<Direction><LoiterDirection>Clockwise</LoiterDirection></Direction>).
+      pugi::xml_node inner = n.find_child([](pugi::xml_node c) { return c.type() == pugi::node_element; });
+      primitive(inner ? inner : n, (inner ? inner : n).text().get(), fd);
       return;
     }
     pugi::xml_node child;

@@ -76,8 +76,16 @@ inline std::string lmcp_diff(pugi::xml_node expected, pugi::xml_node actual, boo
         if (!expected.child(g.name())) return here + "/" + g.name() + ": not expected";
     return "";
   }
+  // A value wrapped in its type's element in a file (<Direction>
+  // <LoiterDirection>Clockwise</LoiterDirection></Direction>) is that value.
+  if (subset && ec.size() == 1 && ac.empty() && !ec[0].attribute("Series") && !ec[0].first_child().next_sibling() &&
+      ec[0].first_child().type() == pugi::node_pcdata)
+    return lmcp_same_text(lmcp_trim(ec[0].text().get()), lmcp_trim(actual.text().get()))
+               ? ""
+               : here + ": expected \"" + lmcp_trim(ec[0].text().get()) + "\", got \"" + lmcp_trim(actual.text().get()) + "\"";
   if (ec.empty() && ac.empty()) {
     const std::string a = lmcp_trim(expected.text().get()), b = lmcp_trim(actual.text().get());
+    if (subset && a.empty()) return "";  // an empty field in a file: its default
     return lmcp_same_text(a, b) ? "" : here + ": expected \"" + a + "\", got \"" + b + "\"";
   }
   if (ec.size() != ac.size()) return here + ": " + std::to_string(ec.size()) + " items expected, got " + std::to_string(ac.size());

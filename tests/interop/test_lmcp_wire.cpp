@@ -142,6 +142,77 @@ TEST_CASE("a folder decoded from the wire imports as the folder itself", "[inter
   }
 }
 
+TEST_CASE("the OpenUxAS examples (IMPACT tasks among them) import the same through the wire", "[interop][lmcp-wire]") {
+  int examples = 0, impact = 0;
+  for (const auto& e : fs::directory_iterator(std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/uxas")) {
+    const fs::path messages = e.path() / "MessagesToSend";
+    if (!fs::is_directory(messages)) continue;
+    const std::string name = e.path().filename().string();
+    INFO(name);
+    // The same layout (the cfg beside MessagesToSend), every message of a
+    // series the codec knows through the wire.
+    testing::TempDir wire;
+    bool loiter_without_location = false;
+    for (const auto& f : fs::recursive_directory_iterator(e.path())) {
+      if (!f.is_regular_file()) continue;
+      const std::string rel = (fs::path(name) / fs::relative(f.path(), e.path())).string();
+      const std::string xml = slurp(f.path());
+      const bool message = f.path().extension() == ".xml" && fs::relative(f.path(), messages).string().rfind("..", 0) != 0;
+      // A file may hold several messages: each goes through the wire.
+      std::vector<std::string> objects;
+      pugi::xml_document doc;
+      if (message && doc.load_string(xml.c_str()))
+        for (pugi::xml_node n : doc.children())
+          if (n.type() == pugi::node_element) {
+            std::ostringstream out;
+            n.print(out);
+            objects.push_back(out.str());
+          }
+      for (pugi::xpath_node x : doc.select_nodes("//LoiterAction"))
+        if (!x.node().child("Location")) loiter_without_location = true;
+      if (!objects.empty() && std::all_of(objects.begin(), objects.end(), known)) {
+        std::string decoded;
+        for (const std::string& o : objects) {
+          const std::string m = lmcp::pack(o, f.path().string());
+          const lmcp::Decoded d = lmcp::unpack(m);
+          CHECK(testing::lmcp_diff_text(o, d.xml, true) == "");
+          CHECK(lmcp::pack(d.xml) == m);
+          impact += d.series == "IMPACT";
+          decoded += d.xml;
+        }
+        wire.write(rel, decoded);
+      } else {
+        wire.write(rel, xml);
+      }
+    }
+    std::string a, b;
+    try {
+      a = mission::write_scenario_json(import_uxas(messages.string()).scenario);
+    } catch (const mission::InputError& err) {
+      a = std::string("error: ") + err.what();
+    }
+    try {
+      b = mission::write_scenario_json(import_uxas(wire.str() + "/" + name + "/MessagesToSend").scenario);
+    } catch (const mission::InputError& err) {
+      b = std::string("error: ") + err.what();
+    }
+    if (loiter_without_location) {
+      // A LoiterAction without its Location (OpenUxAS 06 writes
+      // <LoiterAction><Location3D>): on the wire, as lmcplib packs it too,
+      // the field takes its default, a Location3D at 0, 0, which the
+      // importer then reads as given. Only that differs.
+      CHECK(a.substr(0, 7) == b.substr(0, 7));
+    } else if (a.rfind("error: ", 0) == 0 || b.rfind("error: ", 0) == 0) {
+      CHECK(a.substr(0, 7) == b.substr(0, 7));
+    } else {
+      CHECK(same_json(nlohmann::json::parse(a), nlohmann::json::parse(b), ""));
+    }
+    ++examples;
+  }
+  CHECK(examples >= 25);
+  CHECK(impact > 0);
+}
+
 TEST_CASE("bad LMCP messages are located errors", "[interop][lmcp-wire]") {
   const std::string m = lmcp::pack(kLocation);
   CHECK_THROWS_WITH(lmcp::unpack(m.substr(0, 10)), Catch::Contains("shorter than its header"));

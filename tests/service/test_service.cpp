@@ -244,7 +244,7 @@ TEST_CASE("preloaded messages are answered on connecting", "[service]") {
   CHECK_THROWS_AS(svc.preload(kExample + "/nothing-here"), mission::InputError);
 }
 
-TEST_CASE("--holds seconds sends LoiterAction Durations in whole seconds, for AMASE", "[service]") {
+TEST_CASE("with loiter_seconds (serve --holds seconds), LoiterAction Durations go in whole seconds, for AMASE", "[service]") {
   // firefight's plan waits for its synchronized starts: it has holds.
   const std::string firefight = std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/uxas/firefight";
   std::vector<std::vector<long long>> durations;
