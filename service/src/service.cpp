@@ -372,15 +372,25 @@ void write_text(const fs::path& p, const std::string& text) {
 }
 
 // LoiterAction Durations from milliseconds to whole seconds (for AMASE);
-// a negative one (loiter until told) stays.
+// a negative one (loiter until told) stays. AMASE ends a loiter only when
+// its Duration is above 0, so a hold that rounds to 0 s would never end:
+// it is dropped (off by under half a second, AMASE's resolution).
 std::string durations_in_seconds(const std::string& xml) {
   pugi::xml_document doc;
   if (!doc.load_string(xml.c_str())) throw std::logic_error("the AutomationResponse XML does not parse");
+  std::vector<pugi::xml_node> drop;
   for (pugi::xpath_node x : doc.select_nodes("//LoiterAction/Duration")) {
     pugi::xml_text t = x.node().text();
     const long long ms = t.as_llong();
-    if (ms > 0) t.set(std::llround(static_cast<double>(ms) / 1000.0));
+    if (ms < 0) continue;
+    const long long sec = std::llround(static_cast<double>(ms) / 1000.0);
+    if (sec == 0) {
+      drop.push_back(x.node().parent());
+    } else {
+      t.set(sec);
+    }
   }
+  for (pugi::xml_node loiter : drop) loiter.parent().remove_child(loiter);
   std::ostringstream out;
   doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
   return out.str();

@@ -264,8 +264,12 @@ TEST_CASE("with loiter_seconds (serve --holds seconds), LoiterAction Durations g
     durations.push_back(d);
   }
   REQUIRE(!durations[0].empty());
-  REQUIRE(durations[0].size() == durations[1].size());
-  for (std::size_t k = 0; k < durations[0].size(); ++k) CHECK(durations[1][k] == std::llround(static_cast<double>(durations[0][k]) / 1000.0));
+  // Holds that round to 0 s are dropped (AMASE would never end them).
+  std::vector<long long> expected;
+  for (long long ms : durations[0])
+    if (std::llround(static_cast<double>(ms) / 1000.0) > 0) expected.push_back(std::llround(static_cast<double>(ms) / 1000.0));
+  CHECK(durations[1] == expected);
+  CHECK(std::find(durations[1].begin(), durations[1].end(), 0) == durations[1].end());
 }
 
 // ------------------------------------------------------------ TCP
