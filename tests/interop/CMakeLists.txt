@@ -1,6 +1,7 @@
+find_package(pugixml REQUIRED)
 spaplan_add_test(test_interop
-  SOURCES test_import.cpp test_import_tasks.cpp test_lmcp.cpp test_routing.cpp
-  LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib)
+  SOURCES test_import.cpp test_import_tasks.cpp test_lmcp.cpp test_routing.cpp test_lmcp_wire.cpp
+  LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib pugixml::pugixml fmt::fmt)
 
 # The command line on the UxAS examples.
 set(UXAS ${PROJECT_SOURCE_DIR}/scenarios/uxas)
@@ -98,3 +99,11 @@ spaplan_uxas_cli_test(openuxas_request_solve EXIT 0 ARGS solve ${UXAS}/99_Tasks-
 spaplan_uxas_cli_test(openuxas_request_verify EXIT 0 ARGS verify ${UXAS}/99_Tasks-BlockadeTask/MessagesToSend
                       blockade-point.json --request AutomationRequest_PointSearch.xml OUT_HAS "valid")
 set_tests_properties(cli.uxas.openuxas_request_verify PROPERTIES DEPENDS cli.uxas.openuxas_request_solve)
+
+# Byte for byte against AMASE's lmcplib.jar (LmcpJava.java, compiled by the
+# test). Its own main exits 77 without a JDK or an AMASE tree: skipped.
+add_executable(test_lmcp_java test_lmcp_java.cpp)
+target_link_libraries(test_lmcp_java PRIVATE Catch2::Catch2 spaplan_warnings spaplan::interop spaplan::bnb pugixml::pugixml)
+target_compile_definitions(test_lmcp_java PRIVATE SPAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME interop.lmcp_java COMMAND test_lmcp_java)
+set_tests_properties(interop.lmcp_java PROPERTIES SKIP_RETURN_CODE 77 LABELS amase)
