@@ -15,6 +15,23 @@ function(spaplan_add_test name)
   catch_discover_tests(${name} PROPERTIES ENVIRONMENT "SPAPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# spaplan_check_cli(NAME PREFIX p WORKDIR dir EXIT code ARGS ... [ERR_HAS text] [OUT_HAS text]):
+# one run of the spaplan command line checked by tests/interop/check_cli.cmake
+# (exit code, and text that stderr / stdout must contain), as test PREFIX.NAME.
+function(spaplan_check_cli name)
+  cmake_parse_arguments(T "" "PREFIX;WORKDIR;EXIT;ERR_HAS;OUT_HAS" "ARGS" ${ARGN})
+  # Escaped, so add_test passes the list as one -D argument.
+  string(REPLACE ";" "\\;" args "${T_ARGS}")
+  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${T_WORKDIR})
+  if(DEFINED T_ERR_HAS)
+    list(APPEND defs "-DERR_HAS=${T_ERR_HAS}")
+  endif()
+  if(DEFINED T_OUT_HAS)
+    list(APPEND defs "-DOUT_HAS=${T_OUT_HAS}")
+  endif()
+  add_test(NAME ${T_PREFIX}.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/interop/check_cli.cmake)
+endfunction()
+
 add_subdirectory(spec)
 add_subdirectory(mission)
 add_subdirectory(schedule)

@@ -9,17 +9,7 @@ set(FLIGHT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(FLIGHT_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${FLIGHT_WORK})
 function(spaplan_flight_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;ERR_HAS;OUT_HAS" "ARGS" ${ARGN})
-  string(REPLACE ";" "\\;" args "${T_ARGS}")
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${FLIGHT_WORK})
-  if(DEFINED T_ERR_HAS)
-    list(APPEND defs "-DERR_HAS=${T_ERR_HAS}")
-  endif()
-  if(DEFINED T_OUT_HAS)
-    list(APPEND defs "-DOUT_HAS=${T_OUT_HAS}")
-  endif()
-  add_test(NAME cli.flight.${name}
-           COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/interop/check_cli.cmake)
+  spaplan_check_cli(${name} PREFIX cli.flight WORKDIR ${FLIGHT_WORK} ${ARGN})
 endfunction()
 spaplan_flight_cli_test(check_sample EXIT 0
   ARGS flown-check ${PROJECT_SOURCE_DIR}/scenarios/uxas/temporal-test-3 ${FLIGHT_DATA}/temporal-test-3-plan.json

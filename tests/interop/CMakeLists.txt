@@ -8,17 +8,7 @@ set(UXAS ${PROJECT_SOURCE_DIR}/scenarios/uxas)
 set(UXAS_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${UXAS_WORK})
 function(spaplan_uxas_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;ERR_HAS;OUT_HAS" "ARGS" ${ARGN})
-  # Escaped, so add_test passes the list as one -D argument.
-  string(REPLACE ";" "\\;" args "${T_ARGS}")
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${UXAS_WORK})
-  if(DEFINED T_ERR_HAS)
-    list(APPEND defs "-DERR_HAS=${T_ERR_HAS}")
-  endif()
-  if(DEFINED T_OUT_HAS)
-    list(APPEND defs "-DOUT_HAS=${T_OUT_HAS}")
-  endif()
-  add_test(NAME cli.uxas.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+  spaplan_check_cli(${name} PREFIX cli.uxas WORKDIR ${UXAS_WORK} ${ARGN})
 endfunction()
 
 spaplan_uxas_cli_test(import EXIT 0 ARGS import-uxas ${UXAS}/firefight -o firefight.json
