@@ -32,3 +32,7 @@ endforeach()
 # Holds ended by AMASE's own LoiterAction countdown, and a plan with turns.
 spaplan_amase_test(firefight-duration firefight --holds duration)
 spaplan_amase_test(heatmap-temporal-dubins heatmap-temporal -- --travel dubins)
+# The live link: `spaplan serve` connected to AMASE's TcpServer over TCP
+# (a free port), the simulation at 10 x real time.
+spaplan_amase_test(temporal-test-1-serve temporal-test-1 --plan-from serve)
+set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10)

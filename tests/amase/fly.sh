@@ -8,8 +8,9 @@
 #
 # AMASE_BUILD is the output folder of build-amase.sh; RUNS_DIR holds the
 # example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
-# from `spaplan solve` (--plan-from file, the default); `serve` is for the
-# live LMCP link and reports skipped until `spaplan serve` exists. Exit: 0
+# from `spaplan solve` (--plan-from file, the default) or, with serve, from
+# `spaplan serve` connected to AMASE over TCP (SPAPLAN_AMASE_RATE, default
+# 20, is the simulation's speed-up then). Exit: 0
 # the check passed (flown-check), 1 it failed, 77 skipped (no AMASE build, JDK
 # or example), 2 bad arguments, other: a step failed.
 set -euo pipefail
@@ -42,10 +43,37 @@ case $plan_from in
     "$spaplan" solve "$messages" -q --deterministic -o plan.json --lmcp response.xml "${solve_args[@]}"
     ;;
   serve)
-    # The live link (spaplan serve connected to AMASE's TcpServer, which
-    # SpaplanAmaseRun opens with --port 0) is built separately.
+    # The live link: SpaplanAmaseRun opens AMASE's TcpServer on a free port
+    # (--port 0, written to ./port) and runs at RATE x real time; spaplan
+    # serve connects to it as UxAS's LmcpObjectNetworkTcpBridge would, hears
+    # the vehicles from AMASE and the tasks and request from the messages
+    # folder, and sends its AutomationResponse over the wire. The flight's
+    # length comes from the same plan made offline.
     "$spaplan" serve --help >/dev/null 2>&1 || { echo "skipped: this spaplan has no serve command"; exit 77; }
-    echo "skipped: the serve leg of fly.sh is not written yet"; exit 77
+    "$spaplan" solve "$messages" -q --deterministic -o offline.json "${solve_args[@]}"
+    completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' offline.json | sort -g | tail -1)
+    duration=$(awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }')
+    rate=${SPAPLAN_AMASE_RATE:-20}
+    cp=$build/classes:$(cat "$build/classpath.txt")
+    rm -f port record.xml
+    timeout 300 java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario "$scenario" \
+      --output record.xml --duration "$duration" --work . --port 0 --rate "$rate" >amase.log 2>&1 &
+    amase=$!
+    for _ in $(seq 1 300); do [ -s port ] && break; sleep 0.1; done
+    [ -s port ] || { kill $amase 2>/dev/null; cat amase.log; echo "error: AMASE opened no port"; exit 3; }
+    "$spaplan" serve --host 127.0.0.1 --port "$(cat port)" --messages "$messages" --holds seconds \
+      --work-dir serve --time-limit 10 "${solve_args[@]}" >serve.log 2>&1 &
+    served=$!
+    wait $amase || { kill $served 2>/dev/null; cat amase.log; echo "error: AMASE failed or ran over 300 s"; exit 3; }
+    kill $served 2>/dev/null; wait $served 2>/dev/null || true
+    tail -1 amase.log
+    [ -f serve/request-1/plan.json ] || { cat serve.log; echo "error: serve answered no request"; exit 3; }
+    cp serve/request-1/plan.json plan.json
+    check_args=()
+    for ((i = 0; i < ${#solve_args[@]}; i++)); do
+      [ "${solve_args[i]}" = --travel ] && check_args+=(--travel "${solve_args[i + 1]}")
+    done
+    exec "$spaplan" flown-check "$messages" plan.json record.xml --svg flown.svg "${check_args[@]}"
     ;;
   *) echo "fly.sh: --plan-from expects file or serve"; exit 2 ;;
 esac
