@@ -13,6 +13,7 @@ add_library(spaplan_solvers
   src/nlp.cpp
   src/cbc.cpp
   src/child.cpp
+  src/result_pack.cpp
   src/clp.cpp
   src/ipopt.cpp
   src/nlopt.cpp

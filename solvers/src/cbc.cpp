@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "child.hpp"
+#include "result_pack.hpp"
 #include "spaplan/solvers/milp.hpp"
 
 namespace spaplan::solvers {
@@ -370,34 +371,6 @@ class CbcSolverImpl : public MilpSolver {
     return done(res);
   }
 
-  static std::string pack(const MilpResult& r) {
-    detail::Packer p;
-    p.i64(r.ok).str(r.message).i64(static_cast<long long>(r.status)).num(r.objective).num(r.bound).nums(r.solution);
-    p.i64(r.start_valid).i64(r.start_accepted).i64(r.start_improved).num(r.cbc_start_objective);
-    p.nums(r.row_duals).i64(r.nodes).num(r.seconds);
-    return p.bytes();
-  }
-
-  static std::optional<MilpResult> unpack(const std::string& bytes) {
-    detail::Unpacker u(bytes);
-    MilpResult r;
-    r.ok = u.i64() != 0;
-    r.message = u.str();
-    r.status = static_cast<SolveStatus>(u.i64());
-    r.objective = u.num();
-    r.bound = u.num();
-    r.solution = u.nums();
-    r.start_valid = u.i64() != 0;
-    r.start_accepted = u.i64() != 0;
-    r.start_improved = u.i64() != 0;
-    r.cbc_start_objective = u.num();
-    r.row_duals = u.nums();
-    r.nodes = u.i64();
-    r.seconds = u.num();
-    if (!u.ok()) return std::nullopt;
-    return r;
-  }
-
   // Cbc in a child process. Past the time limit Cbc still sets up LPs
   // that no event can cut short (0.7 s on 100 000 rows was measured), so
   // the parent kills the child a little after the limit and answers from
@@ -423,7 +396,7 @@ class CbcSolverImpl : public MilpSolver {
       pr.channel = &ch;
       pr.columns = model.variable_count();
       pr.offset = model.objective_offset();
-      ch.send(kFinal, pack(solve_here(model, co, &pr)));
+      ch.send(kFinal, detail::pack_result(solve_here(model, co, &pr)));
     };
     auto on_message = [&](const detail::Message& m) {
       detail::Unpacker u(m.bytes);
@@ -443,7 +416,7 @@ class CbcSolverImpl : public MilpSolver {
           start_info.cbc_start_objective = u.num();
           break;
         case kFinal:
-          final = unpack(m.bytes);
+          final = detail::unpack_result(m.bytes);
           break;
         default:
           break;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "child.hpp"
+#include "result_pack.hpp"
 
 using namespace spaplan::solvers::detail;
 
@@ -74,4 +75,39 @@ TEST_CASE("child: a stop request reaches the child, which answers by itself") {
   CHECK_FALSE(run.killed);
   REQUIRE(got.size() == 1);
   CHECK(got[0].bytes == "stopped");
+}
+
+TEST_CASE("child: a MilpResult comes back field for field") {
+  spaplan::solvers::MilpResult r;
+  r.ok = true;
+  r.message = "a message";
+  r.status = spaplan::solvers::SolveStatus::TimeLimit;
+  r.objective = 12.5;
+  r.bound = -3.25;
+  r.solution = {1, 0, 2.5};
+  r.start_valid = true;
+  r.start_accepted = false;
+  r.start_improved = true;
+  r.cbc_start_objective = 99;
+  r.row_duals = {0.5};
+  r.nodes = 42;
+  r.seconds = 0.125;
+  const auto back = unpack_result(pack_result(r));
+  REQUIRE(back);
+  CHECK(back->ok == r.ok);
+  CHECK(back->message == r.message);
+  CHECK(back->status == r.status);
+  CHECK(back->objective == r.objective);
+  CHECK(back->bound == r.bound);
+  CHECK(back->solution == r.solution);
+  CHECK(back->start_valid == r.start_valid);
+  CHECK(back->start_accepted == r.start_accepted);
+  CHECK(back->start_improved == r.start_improved);
+  CHECK(back->cbc_start_objective == r.cbc_start_objective);
+  CHECK(back->row_duals == r.row_duals);
+  CHECK(back->nodes == r.nodes);
+  CHECK(back->seconds == r.seconds);
+  // A cut-off message (the child killed while it wrote) is no result.
+  const std::string bytes = pack_result(r);
+  CHECK_FALSE(unpack_result(bytes.substr(0, bytes.size() / 2)));
 }
