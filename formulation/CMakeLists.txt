@@ -5,6 +5,7 @@
 add_library(spaplan_formulation
   src/structure.cpp
   src/milp.cpp
+  src/milp_constraints.cpp
   src/refine.cpp
   src/refine_plan.cpp
   src/planners.cpp
