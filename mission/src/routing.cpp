@@ -440,7 +440,7 @@ std::shared_ptr<const Mission::Router> Mission::Router::build(const Mission& m) 
   }
   const std::vector<Point> arrive = entries.points(), depart = exits.points();
   // A vehicle with a heading turns to reach a point too: the shortest path
-  // there with the arrival heading free (docs/semantics.md, "Travel").
+  // there with the arrival heading free (docs/formats.md, travel models).
   const std::vector<Point> arrive_free = entries.points(true);
   r->dubins.resize(m.vehicle_count());
   for (int v = 0; v < m.vehicle_count(); ++v) {
