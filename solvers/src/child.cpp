@@ -68,11 +68,12 @@ Packer& Packer::str(std::string_view s) {
 }
 Packer& Packer::nums(const std::vector<double>& v) {
   i64(static_cast<long long>(v.size()));
-  b_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  if (!v.empty()) b_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
   return *this;
 }
 
 void Unpacker::take(void* out, std::size_t n) {
+  if (n == 0) return;  // an empty vector's data() may be null
   if (!ok_ || b_.size() - at_ < n) {
     ok_ = false;
     std::memset(out, 0, n);
