@@ -3,7 +3,7 @@
 # fixed assignment (`--refine`), and `--method exact`, which chains the tree
 # search, the MILP and the refinement.
 add_library(spaplan_formulation
-  src/structure.cpp
+  src/timing_rows.cpp
   src/milp.cpp
   src/milp_constraints.cpp
   src/refine.cpp

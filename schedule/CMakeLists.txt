@@ -10,6 +10,7 @@ add_library(spaplan_schedule
   src/timing_graph.cpp
   src/waypoints.cpp
   src/verify.cpp
+  src/verify_term.cpp
   src/planner.cpp
   src/enumerate.cpp
 )

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine.hpp"
+#include "spaplan/schedule/structure.hpp"
 
 namespace spaplan::bnb::detail {
 
@@ -92,25 +93,25 @@ void Engine::collect(int n) {
 }
 
 // init(): the possible sets of initial atoms of node n under the current
-// choices (Alt branches already taken are respected), each sorted.
+// choices (Alt branches already taken are respected), each sorted. Which
+// operands make up init() is the term-structure module's rule
+// (schedule::structure::init_from); here it runs over the compiled nodes,
+// where a `~` is a Par marked start_after.
 void Engine::init_sets(int n, std::vector<std::vector<int>>& out) const {
+  using schedule::structure::InitFrom;
   const Node& N = nodes_[n];
-  switch (N.op) {
-    case Op::Atom:
+  switch (schedule::structure::init_from(N.start_after ? Op::StartAfter : N.op)) {
+    case InitFrom::Self:
       out.push_back({N.atom});
       return;
-    case Op::Alt:
+    case InitFrom::Branch:
       if (chosen_[n] >= 0) {
         init_sets(N.kids[chosen_[n]], out);
       } else {
         for (int k : N.kids) init_sets(k, out);
       }
       return;
-    case Op::Par: {
-      if (N.start_after) {
-        init_sets(N.kids[0], out);
-        return;
-      }
+    case InitFrom::All: {
       std::vector<std::vector<int>> acc{{}};
       for (int k : N.kids) {
         std::vector<std::vector<int>> kid;
@@ -128,7 +129,7 @@ void Engine::init_sets(int n, std::vector<std::vector<int>>& out) const {
       for (auto& s : acc) out.push_back(std::move(s));
       return;
     }
-    default:  // Seq, Sync: the first block
+    case InitFrom::First:
       init_sets(N.kids[0], out);
       return;
   }

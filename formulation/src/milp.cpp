@@ -14,7 +14,6 @@
 
 #include "spaplan/solvers/milp.hpp"
 #include "milp_builder.hpp"
-#include "structure.hpp"
 
 namespace spaplan::formulation {
 

@@ -16,7 +16,7 @@
 
 #include "spaplan/formulation/milp.hpp"
 #include "spaplan/solvers/milp.hpp"
-#include "structure.hpp"
+#include "spaplan/schedule/structure.hpp"
 
 namespace spaplan::formulation::milp_detail {
 
@@ -216,7 +216,7 @@ class Builder {
   int makespan_ = -1;
   std::map<const spec::Term*, int> exec_;
   std::vector<int> exec_of_atom_;
-  std::vector<detail::Gap> gaps_;
+  std::vector<schedule::structure::Gap> gaps_;
   std::vector<int> gap_end_, gap_sync_;
   std::vector<int> rank_;  // MTZ rank variable per atom, -1 when not needed
   // A reference instant of a window or `~`: `var` is the first start
@@ -286,12 +286,12 @@ class Builder {
       }
       h += worst;
     }
-    for (const auto& g : detail::structural_gaps(p_.term)) h += g.delay;
+    for (const auto& g : schedule::structure::gaps(p_.term)) h += g.delay;
     // Windows add edges of weight lo (from the mission start or from their
     // reference instant, once each on a path) and dur - hi (from a windowed
     // atom: above its duration only when hi < 0).
     if (p_.timed)
-      for (const auto& w : detail::structural_windows(p_.term))
+      for (const auto& w : schedule::structure::windows(p_.term))
         h += std::max(0.0, w.window.lo) + std::max(0.0, -w.window.hi);
     return h;
   }

@@ -128,18 +128,18 @@ void Builder::make_completions() {
 
 void Builder::make_timing_constraints() {
   int n = 0;
-  for (const auto& g : detail::structural_start_after(p_.term)) {
+  for (const auto& g : schedule::structure::start_after_gaps(p_.term)) {
     const int active = exec_.at(g.node);
     const int R = make_reference(g.before, false, false, active, fmt::format("first~{}:{}#{}", g.node->loc.line,
                                                                               g.node->loc.column, g.index));
     for (int k : g.after) start_after(k, R, 0.0);
   }
-  for (const auto& w : detail::structural_windows(p_.term)) {
+  for (const auto& w : schedule::structure::windows(p_.term)) {
     const std::string where = fmt::format("win{}@{}:{}", n++, w.node->loc.line, w.node->loc.column);
     int R = -1;
-    if (w.ref == detail::WindowRef::EndOf)
+    if (w.ref == schedule::structure::WindowRef::EndOf)
       R = make_reference(w.ref_atoms, true, true, exec_.at(w.node), "ref" + where);
-    else if (w.ref == detail::WindowRef::StartOf)
+    else if (w.ref == schedule::structure::WindowRef::StartOf)
       R = make_reference(w.ref_atoms, false, true, exec_.at(w.node), "ref" + where);
     for (int k : w.atoms) {
       start_after(k, R, w.window.lo);
@@ -149,7 +149,7 @@ void Builder::make_timing_constraints() {
 }
 
 void Builder::make_gaps() {
-  gaps_ = detail::structural_gaps(p_.term);
+  gaps_ = schedule::structure::gaps(p_.term);
   gap_end_.assign(gaps_.size(), -1);
   gap_sync_.assign(gaps_.size(), -1);
   for (std::size_t g = 0; g < gaps_.size(); ++g) {

@@ -16,7 +16,7 @@
 #include "spaplan/solvers/milp.hpp"
 #include "spaplan/solvers/nlp.hpp"
 #include "refine_nlp.hpp"
-#include "structure.hpp"
+#include "timing_rows.hpp"
 
 namespace spaplan::formulation {
 
@@ -232,7 +232,7 @@ RefineResult refine(const Problem& p, const Assignment& a, const RefineOptions& 
       leg_time[v].push_back(dist[v][k] > 0 ? dist[v][k] / speed[v][k] : 0.0);
     }
   }
-  const Timing t = detail::timing_with_legs(p, a, leg_time, detail::timing_differences(p, a, nominal.start));
+  const Timing t = schedule::earliest_timing(p, a, nullptr, &leg_time);
   if (!t.feasible) return nominal_fallback("refine: the refined speeds admit no timing: " + t.reason);
   const Figures fig = figures(p, a, dist, speed, t);
   // Keep the refinement only when it is at least as good as the nominal plan

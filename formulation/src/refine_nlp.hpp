@@ -14,7 +14,8 @@
 #include "spaplan/formulation/refine.hpp"
 #include "spaplan/solvers/milp.hpp"
 #include "spaplan/solvers/nlp.hpp"
-#include "structure.hpp"
+#include "spaplan/schedule/structure.hpp"
+#include "timing_rows.hpp"
 
 namespace spaplan::formulation::refine_detail {
 
@@ -104,7 +105,7 @@ class RefineNlp : public solvers::NlpProblem {
       }
     }
     // `.` and `S` exactly as earliest_timing reads them.
-    for (const auto& g : detail::selected_gaps(p.term, selected)) {
+    for (const auto& g : schedule::structure::gaps(p.term, selected)) {
       if (!g.sync && p.dot == mission::DotSemantics::Assignment) {
         for (int b : g.before)
           for (int c : g.after)

@@ -4,13 +4,12 @@
 #include <cmath>
 
 #include "spaplan/render/render.hpp"
+#include "spaplan/schedule/structure.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "svg_writer.hpp"
 
 namespace spaplan::render {
 
-using spec::Op;
-using spec::Term;
 
 std::string vehicle_colour(int v) {
   // Okabe-Ito, reordered so the first colours contrast most on white and
@@ -21,48 +20,6 @@ std::string vehicle_colour(int v) {
   if (v < 0) v = 0;
   return kPalette[static_cast<std::size_t>(v) % kPalette.size()];
 }
-
-namespace {
-
-// Mirrors schedule/src/structure.cpp (internal to schedule): the initial
-// atoms of the selected resolution of a term.
-bool any_selected(const Term& t, const std::vector<bool>& sel) {
-  if (t.op == Op::Atom) return t.atom >= 0 && t.atom < static_cast<int>(sel.size()) && sel[t.atom];
-  return std::any_of(t.kids.begin(), t.kids.end(), [&](const Term& k) { return any_selected(k, sel); });
-}
-
-void init_selected(const Term& t, const std::vector<bool>& sel, std::vector<int>& out) {
-  switch (t.op) {
-    case Op::Atom:
-      if (any_selected(t, sel)) out.push_back(t.atom);
-      return;
-    case Op::Alt:
-    case Op::Par:
-      // Of an Alt only the chosen kid has selected atoms.
-      for (const auto& k : t.kids)
-        if (any_selected(k, sel)) init_selected(k, sel, out);
-      return;
-    case Op::Seq:
-    case Op::Sync:
-    case Op::StartAfter:
-      if (!t.kids.empty()) init_selected(t.kids.front(), sel, out);
-      return;
-  }
-}
-
-void sync_walk(const Term& t, const std::vector<bool>& sel, std::vector<std::vector<int>>& out) {
-  if (t.op == Op::Atom || !any_selected(t, sel)) return;
-  if (t.op == Op::Sync) {
-    for (std::size_t i = 0; i + 1 < t.kids.size(); ++i) {
-      std::vector<int> init;
-      init_selected(t.kids[i + 1], sel, init);
-      if (!init.empty()) out.push_back(std::move(init));
-    }
-  }
-  for (const auto& k : t.kids) sync_walk(k, sel, out);
-}
-
-}  // namespace
 
 std::vector<SyncInstant> sync_instants(const schedule::Problem& p, const schedule::Plan& plan) {
   const int n = p.atom_count();
@@ -76,8 +33,10 @@ std::vector<SyncInstant> sync_instants(const schedule::Problem& p, const schedul
       sel[a] = true;
       start[a] = plan.vehicles[v].schedule[k].start;
     }
+  // The common start after each `S`: its selected initial objectives.
   std::vector<std::vector<int>> groups;
-  sync_walk(p.term, sel, groups);
+  for (auto& g : schedule::structure::gaps(p.term, sel))
+    if (g.sync && !g.after_init.empty()) groups.push_back(std::move(g.after_init));
 
   std::vector<SyncInstant> out;
   for (auto& g : groups) {

@@ -8,7 +8,8 @@
 
 #include <algorithm>
 
-#include "structure.hpp"
+#include "assignment_order.hpp"
+#include "spaplan/schedule/structure.hpp"
 
 namespace spaplan::schedule::detail {
 
@@ -69,7 +70,7 @@ class OrderPlay {
       kids.push_back(index(k));
       all.insert(all.end(), kids.back().begin(), kids.back().end());
     }
-    if ((t.op == Op::Seq || t.op == Op::Sync) && !all.empty()) {
+    if (structure::has_gaps(t.op) && !all.empty()) {
       const int id = static_cast<int>(nodes_.size());
       SerialNode n;
       n.term = &t;
@@ -84,7 +85,7 @@ class OrderPlay {
         // The joint step after each `S`: its selected initial objectives.
         for (std::size_t k = 1; k < t.kids.size(); ++k) {
           std::vector<int> init;
-          init_selected(t.kids[k], selected_, init);
+          structure::init_selected(t.kids[k], selected_, init);
           if (init.size() < 2) continue;
           int g = static_cast<int>(groups_.size());
           groups_.push_back({});

@@ -9,13 +9,9 @@
 #include <numeric>
 
 #include "spaplan/spec/ast.hpp"
-#include "structure.hpp"
 #include "timing_graph.hpp"
 
 namespace spaplan::schedule {
-
-using spec::Op;
-using spec::Term;
 
 double cost_of(mission::CostKind k, const std::vector<double>& completion) {
   if (k == mission::CostKind::Cumulative) return std::accumulate(completion.begin(), completion.end(), 0.0);
@@ -34,7 +30,7 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // The least solution of the assignment's constraint graph
 // (timing_graph.cpp), with a branching over the witnesses of relative
 // deadlines measured from the end of a preceding term.
-Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart* from) {
+Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart* from, const LegTimes* leg_time) {
   using detail::Edge;
   using detail::EdgeKind;
   using detail::Fixpoint;
@@ -46,7 +42,7 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   out.arrive.assign(A, kNaN);
   out.completion.assign(m.vehicle_count(), 0.0);
 
-  detail::TimingGraph tg(p, a, from);
+  detail::TimingGraph tg(p, a, from, leg_time);
   out.reason = tg.build();
   if (!out.reason.empty()) return out;
   const detail::Graph& g = tg.g;
@@ -138,9 +134,10 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   for (int v = 0; v < static_cast<int>(a.sequences.size()); ++v) {
     mission::Point pos = start_pos(v);
     double ready = start_ready(v);
-    for (const Step& s : a.sequences[v]) {
+    for (std::size_t i = 0; i < a.sequences[v].size(); ++i) {
+      const Step& s = a.sequences[v][i];
       const auto& opt = m.options(p.atoms[s.atom].task, v)[s.option];
-      out.arrive[s.atom] = ready + m.travel_time(v, pos, opt.entry);
+      out.arrive[s.atom] = ready + tg.leg(v, i, pos, opt.entry);
       // The travel edge makes start >= arrive up to rounding (the two are
       // summed in different orders); never report a negative loiter.
       out.start[s.atom] = std::max(best_dist[atom_node(s.atom)], out.arrive[s.atom]);
@@ -152,66 +149,6 @@ Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart*
   out.feasible = true;
   out.cost = cost_of(p.cost, out.completion);
   return out;
-}
-
-namespace {
-
-// Returns whether any atom of t is selected; appends errors when the
-// selection under t is not exactly one resolution of its choices.
-bool check_selection(const Problem& p, const Term& t, const std::vector<bool>& sel, std::vector<std::string>& errs,
-                     bool required) {
-  switch (t.op) {
-    case Op::Atom:
-      if (!sel[t.atom] && required)
-        errs.push_back(fmt::format("objective {} (atom {}, at {}:{}) is required but was not executed",
-                                   p.atoms[t.atom].text, t.atom, t.loc.line, t.loc.column));
-      return sel[t.atom];
-    case Op::Alt: {
-      std::vector<std::size_t> taken;
-      for (std::size_t i = 0; i < t.kids.size(); ++i) {
-        std::vector<int> atoms;
-        detail::collect_selected(t.kids[i], sel, atoms);
-        if (!atoms.empty()) taken.push_back(i);
-      }
-      if (taken.size() > 1) {
-        std::string which;
-        for (auto i : taken) {
-          std::vector<int> atoms;
-          detail::collect_selected(t.kids[i], sel, atoms);
-          which += fmt::format("{}branch {} ({}{})", which.empty() ? "" : " and ", i + 1, p.atoms[atoms[0]].text,
-                               atoms.size() > 1 ? ", ..." : "");
-        }
-        errs.push_back(fmt::format("alternative `+` at {}:{}: more than one branch was executed: {}", t.loc.line,
-                                   t.loc.column, which));
-        return true;
-      }
-      if (taken.empty()) {
-        if (required)
-          errs.push_back(fmt::format("alternative `+` at {}:{}: no branch was executed", t.loc.line, t.loc.column));
-        return false;
-      }
-      check_selection(p, t.kids[taken[0]], sel, errs, true);
-      return true;
-    }
-    default: {
-      std::vector<int> atoms;
-      detail::collect_selected(t, sel, atoms);
-      bool any = !atoms.empty();
-      // A composite is either wholly absent (inside an untaken branch) or
-      // complete.
-      if (!any && !required) return false;
-      for (const auto& k : t.kids) check_selection(p, k, sel, errs, true);
-      return any;
-    }
-  }
-}
-
-}  // namespace
-
-std::vector<std::string> selection_errors(const Problem& p, const std::vector<bool>& selected) {
-  std::vector<std::string> errs;
-  check_selection(p, p.term, selected, errs, true);
-  return errs;
 }
 
 Plan make_plan(const Problem& p, const Assignment& a, const Timing& t) {

@@ -7,7 +7,15 @@
 #include <cmath>
 #include <limits>
 
+#include "assignment_order.hpp"
+
 namespace spaplan::schedule::detail {
+
+using structure::describe;
+using structure::Gap;
+using structure::StartAfterGap;
+using structure::WindowRef;
+using structure::WindowUse;
 
 namespace {
 
@@ -93,8 +101,9 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
   return f;
 }
 
-TimingGraph::TimingGraph(const Problem& problem, const Assignment& assignment, const TimingStart* start)
-    : p(problem), a(assignment), from(start), m(problem.m()), A(problem.atom_count()) {
+TimingGraph::TimingGraph(const Problem& problem, const Assignment& assignment, const TimingStart* start,
+                         const LegTimes* legs)
+    : p(problem), a(assignment), from(start), leg_time(legs), m(problem.m()), A(problem.atom_count()) {
   selected.assign(A, false);
   vehicle_of.assign(A, -1);
   dur.assign(A, 0.0);
@@ -114,6 +123,10 @@ mission::Point TimingGraph::start_pos(int v) const {
 
 double TimingGraph::start_ready(int v) const {
   return from && v < static_cast<int>(from->ready.size()) ? from->ready[v] : m.vehicle(v).start_time;
+}
+
+double TimingGraph::leg(int v, std::size_t i, const mission::Point& pos, const mission::Point& entry) const {
+  return leg_time ? (*leg_time)[v][i] : m.travel_time(v, pos, entry);
 }
 
 bool TimingGraph::flown(int v) const {
@@ -154,7 +167,7 @@ void TimingGraph::origin_edges() {
   }
   if (from && from->synchronized_start) {
     std::vector<int> init;
-    init_selected(p.term, selected, init);
+    structure::init_selected(p.term, selected, init);
     if (init.size() > 1) {
       int sync_node = add_aux("the common start of the segment");
       g.edges.push_back({0, sync_node, from->release.value_or(0.0), EdgeKind::Origin});
@@ -173,9 +186,10 @@ void TimingGraph::travel_edges() {
     mission::Point pos = start_pos(v);
     double ready = start_ready(v);
     int prev = -1;
-    for (const Step& s : seq) {
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      const Step& s = seq[i];
       const auto& opt = m.options(p.atoms[s.atom].task, v)[s.option];
-      double travel = m.travel_time(v, pos, opt.entry);
+      double travel = leg(v, i, pos, opt.entry);
       if (prev < 0) {
         g.edges.push_back({0, atom_node(s.atom), ready + travel, EdgeKind::Travel, v});
       } else {
@@ -188,7 +202,7 @@ void TimingGraph::travel_edges() {
 }
 
 void TimingGraph::gap_edges() {
-  all_gaps_ = gaps(p.term, selected);
+  all_gaps_ = structure::gaps(p.term, selected);
   for (const auto& gap : all_gaps_) {
     if (!gap.sync && p.dot == mission::DotSemantics::Assignment) continue;
     int end_node = add_aux(fmt::format("the end of the block before {}", where(gap)));
@@ -210,8 +224,8 @@ void TimingGraph::gap_edges() {
 void TimingGraph::window_edges() {
   // Windows and `~` (docs/semantics.md, "Timing constraints").
   if (p.timed) {
-    after_gaps_ = start_after_gaps(p.term, selected);
-    wins_ = windows(p.term, selected);
+    after_gaps_ = structure::start_after_gaps(p.term, selected);
+    wins_ = structure::windows(p.term, selected);
   }
   g.is_min.assign(g.nodes, 0);
   auto add_min_node = [&](std::string name, const std::vector<int>& sources, EdgeKind kind,

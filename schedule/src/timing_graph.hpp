@@ -9,7 +9,7 @@
 
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/timing.hpp"
-#include "structure.hpp"
+#include "spaplan/schedule/structure.hpp"
 
 namespace spaplan::schedule::detail {
 
@@ -38,9 +38,9 @@ struct Edge {
   double w = 0;
   EdgeKind kind = EdgeKind::Origin;
   int vehicle = -1;
-  const detail::Gap* gap = nullptr;
-  const detail::WindowUse* window = nullptr;
-  const detail::StartAfterGap* after = nullptr;
+  const structure::Gap* gap = nullptr;
+  const structure::WindowUse* window = nullptr;
+  const structure::StartAfterGap* after = nullptr;
 };
 
 // A relative window measured from the end of a preceding term: its reference
@@ -48,7 +48,7 @@ struct Edge {
 // the branching in solve_graph).
 struct MaxCheck {
   int node = -1;
-  const detail::WindowUse* window = nullptr;
+  const structure::WindowUse* window = nullptr;
 };
 
 struct Graph {
@@ -83,7 +83,8 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
 // its messages depend on it).
 class TimingGraph {
  public:
-  TimingGraph(const Problem& problem, const Assignment& assignment, const TimingStart* start);
+  TimingGraph(const Problem& problem, const Assignment& assignment, const TimingStart* start,
+              const LegTimes* leg_time = nullptr);
   TimingGraph(const TimingGraph&) = delete;  // edges point into its gap and window lists
   TimingGraph& operator=(const TimingGraph&) = delete;
   // Builds every edge; a non-empty result: the flight orders break `.` as
@@ -94,12 +95,15 @@ class TimingGraph {
   static int atom_node(int atom) { return atom + 1; }
   mission::Point start_pos(int v) const;
   double start_ready(int v) const;
+  // The time v takes to reach the entry of its i-th objective from `pos`.
+  double leg(int v, std::size_t i, const mission::Point& pos, const mission::Point& entry) const;
   bool flown(int v) const;
   std::string name_of(int atom) const;
 
   const Problem& p;
   const Assignment& a;
   const TimingStart* from;
+  const LegTimes* leg_time;
   const mission::Mission& m;
   const int A;
   std::vector<bool> selected;
@@ -114,9 +118,9 @@ class TimingGraph {
   void gap_edges();
   void window_edges();
 
-  std::vector<Gap> all_gaps_;
-  std::vector<StartAfterGap> after_gaps_;
-  std::vector<WindowUse> wins_;
+  std::vector<structure::Gap> all_gaps_;
+  std::vector<structure::StartAfterGap> after_gaps_;
+  std::vector<structure::WindowUse> wins_;
 };
 
 }  // namespace spaplan::schedule::detail

@@ -9,7 +9,7 @@
 
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/spec/semantics.hpp"
-#include "structure.hpp"
+#include "verify_term.hpp"
 
 namespace spaplan::schedule {
 
@@ -117,7 +117,7 @@ Mapping map_plan(const Problem& p, const Plan& plan) {
 
 std::string obj_name(const Problem& p, int atom) { return fmt::format("{} (atom {})", p.atoms[atom].text, atom); }
 
-std::string op_where(const detail::Gap& g) {
+std::string op_where(const verifier::Order& g) {
   return fmt::format("`{}` at {}:{}", g.sync ? "S" : ".", g.loc.line, g.loc.column);
 }
 
@@ -126,14 +126,13 @@ std::string op_where(const detail::Gap& g) {
 // objective of an earlier operand of a `.` or `S` before every one of a later
 // operand; one node per gap keeps it linear), each vehicle's flight order,
 // and each `S`'s joint step as one node, has no cycle.
-void check_assignment_order(const Problem& p, const Mapping& mp, const std::vector<bool>& selected,
+void check_assignment_order(const Problem& p, const Mapping& mp, const std::vector<verifier::Order>& all_gaps,
                             std::vector<std::string>& errs) {
   const int A = p.atom_count();
-  const auto all_gaps = detail::gaps(p.term, selected);
   // Union-find over atoms: the initial objectives after an `S` are one step.
   std::vector<int> parent(A);
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<const detail::Gap*> joint_of(A, nullptr);
+  std::vector<const verifier::Order*> joint_of(A, nullptr);
   auto find = [&](int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
@@ -249,8 +248,9 @@ void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, s
   auto start = [&](int a) { return mp.by_atom[a].so->start; };
   auto end = [&](int a) { return mp.by_atom[a].so->end; };
   auto tol = [&](double t) { return o.tolerance * std::max(1.0, std::abs(t)); };
-  if (p.dot == mission::DotSemantics::Assignment) check_assignment_order(p, mp, selected, errs);
-  for (const auto& gap : detail::gaps(p.term, selected)) {
+  const verifier::Reading term = verifier::read_term(p.term, selected);
+  if (p.dot == mission::DotSemantics::Assignment) check_assignment_order(p, mp, term.orders, errs);
+  for (const auto& gap : term.orders) {
     if (gap.before.empty() || gap.after.empty()) continue;
     // Under assignment semantics `.` is an order of assignment only (above).
     if (!gap.sync && p.dot == mission::DotSemantics::Assignment) continue;
@@ -282,7 +282,7 @@ void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, s
   }
 
   // `~`: every objective after it starts once the operands before it have.
-  for (const auto& sa : detail::start_after_gaps(p.term, selected)) {
+  for (const auto& sa : term.start_afters) {
     if (sa.before.empty() || sa.after.empty()) continue;
     int first = *std::min_element(sa.before.begin(), sa.before.end(), [&](int x, int y) { return start(x) < start(y); });
     for (int k : sa.after)
@@ -293,14 +293,14 @@ void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, s
                                    fmt_t(start(first))));
   }
   if (!windows) return;
-  for (const auto& w : detail::windows(p.term, selected)) {
+  for (const auto& w : term.windows) {
     if (w.atoms.empty()) continue;
     double ref = 0;
     std::string ref_text = "the mission start";
-    if (w.ref != detail::WindowRef::Origin && !w.ref_atoms.empty()) {
-      const bool end_of = w.ref == detail::WindowRef::EndOf;
-      int r = w.ref_atoms[0];
-      for (int j : w.ref_atoms) {
+    if (w.from != verifier::Window::From::MissionStart && !w.preceding.empty()) {
+      const bool end_of = w.from == verifier::Window::From::EndOf;
+      int r = w.preceding[0];
+      for (int j : w.preceding) {
         if (end_of ? end(j) > end(r) : start(j) < start(r)) r = j;
       }
       ref = end_of ? end(r) : start(r);
@@ -309,10 +309,10 @@ void check_orders(const Problem& p, const Mapping& mp, const VerifyOptions& o, s
     const double lo = ref + w.window.lo, hi = ref + w.window.hi;
     for (int k : w.atoms) {
       if (start(k) < lo - tol(lo))
-        errs.push_back(fmt::format("{}: {} starts at {}, before {} ({} s after {})", detail::describe(w),
+        errs.push_back(fmt::format("{}: {} starts at {}, before {} ({} s after {})", verifier::describe(w),
                                    obj_name(p, k), fmt_t(start(k)), fmt_t(lo), fmt_t(w.window.lo), ref_text));
       if (end(k) > hi + tol(hi))
-        errs.push_back(fmt::format("{}: {} ends at {}, after {} ({} s after {})", detail::describe(w), obj_name(p, k),
+        errs.push_back(fmt::format("{}: {} ends at {}, after {} ({} s after {})", verifier::describe(w), obj_name(p, k),
                                    fmt_t(end(k)), fmt_t(hi), fmt_t(w.window.hi), ref_text));
     }
   }

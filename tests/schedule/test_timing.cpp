@@ -2,6 +2,7 @@
 
 #include "fixtures.hpp"
 #include "spaplan/schedule/timing.hpp"
+#include "spaplan/schedule/verify.hpp"
 
 using namespace spaplan;
 using schedule::Assignment;

@@ -60,17 +60,19 @@ struct TimingStart {
 };
 
 // The earliest schedule. Precondition: the atoms in `a` are a selection of
-// the term (see selection_errors) and each atom sits on an allowed vehicle.
+// the term (see selection_errors in verify.hpp) and each atom sits on an allowed vehicle.
 // With windows or `~` (p.timed) the constraints are no longer all
 // difference constraints; see timing.cpp for how the least schedule is found.
-Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart* from = nullptr);
+// With `leg_time`, leg_time[v][i] is the time vehicle v takes to reach the
+// entry of its i-th objective (from its start position or the previous
+// exit) instead of the nominal-speed travel time (the refinement's chosen
+// speeds); `arrive` reflects those times.
+using LegTimes = std::vector<std::vector<double>>;
+Timing earliest_timing(const Problem& p, const Assignment& a, const TimingStart* from = nullptr,
+                       const LegTimes* leg_time = nullptr);
 
 // Cost of per-vehicle completions.
 double cost_of(mission::CostKind k, const std::vector<double>& completion);
-
-// Why the set of atoms is not exactly one resolution of the term's choices
-// (empty when it is).
-std::vector<std::string> selection_errors(const Problem& p, const std::vector<bool>& selected);
 
 // Builds the plan (schedule, completions, cost, waypoints) for an assignment
 // and its timing. `method` and status are left for the caller.

@@ -26,6 +26,10 @@ std::vector<std::string> verify(const Problem& p, const Plan& plan, const Verify
 // the observation-equivalence property test.
 std::vector<std::string> order_violations(const Problem& p, const Plan& plan, const VerifyOptions& o = {});
 
+// Why the set of atoms is not exactly one resolution of the term's choices
+// (empty when it is); the verifier's own reading (verify_term.cpp).
+std::vector<std::string> selection_errors(const Problem& p, const std::vector<bool>& selected);
+
 // Every linearization of the plan's intervals (its observations, Definition
 // 3.5) is a trace of the term. Exponential: for small tests only.
 bool every_observation_is_trace(const Problem& p, const Plan& plan);
