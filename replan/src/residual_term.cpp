@@ -45,13 +45,7 @@ bool any_unfinished_selected(const Term& t, const Past& past) {
   return std::any_of(t.kids.begin(), t.kids.end(), [&](const Term& k) { return any_unfinished_selected(k, past); });
 }
 
-void collect_atoms(const Term& t, std::vector<int>& out) {
-  if (t.is_atom()) {
-    out.push_back(t.atom);
-    return;
-  }
-  for (const Term& k : t.kids) collect_atoms(k, out);
-}
+void collect_atoms(const Term& t, std::vector<int>& out) { schedule::structure::atoms_under(t, out); }
 
 // Atoms that can no longer run: in a `+` branch other than the one whose
 // objective has started.
@@ -93,7 +87,7 @@ void renumber(Term& t, const std::vector<std::string>& standin_task, const std::
 // that the started one comes later in the global sequence).
 bool started_after_open(const Term& t, const Past& past, const std::vector<bool>& dead) {
   if (t.is_atom()) return false;
-  if (t.op == Op::Seq || t.op == Op::Sync) {
+  if (schedule::structure::has_gaps(t.op)) {
     bool open = false;
     for (const Term& k : t.kids) {
       std::vector<int> atoms;

@@ -17,6 +17,7 @@
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/plan.hpp"
 #include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/structure.hpp"
 #include "spaplan/spec/ast.hpp"
 
 namespace spaplan::replan::detail {
@@ -85,8 +86,7 @@ struct Builder {
     mark_dead(p.term, past, false, dead);
     lo.assign(A, -kInf);
     hi.assign(A, kInf);
-    std::vector<std::pair<const Term*, int>> path;
-    windows(p.term, path);
+    windows(p.term);
   }
 
   const mission::TaskOption& option_of(int a) const {
@@ -96,36 +96,21 @@ struct Builder {
 
   // ---------------------------------------------------------------- windows
 
-  void windows(const Term& t, std::vector<std::pair<const Term*, int>>& path) {
-    if (t.window) {
-      const Window& w = *t.window;
-      std::vector<int> atoms;
-      collect_atoms(t, atoms);
+  // Every window of the term with its reference instant when that is in
+  // the past (the term-structure module's reference rule); the others carry.
+  void windows(const Term& root) {
+    using schedule::structure::WindowRef;
+    for (const auto& w : schedule::structure::windows(root)) {
       std::optional<double> ref = 0.0;
-      if (w.relative) {
-        for (auto it = path.rbegin(); it != path.rend(); ++it) {
-          const Term& parent = *it->first;
-          const int i = it->second;
-          if (i == 0 || (parent.op != Op::Seq && parent.op != Op::Sync && parent.op != Op::StartAfter)) continue;
-          std::vector<int> refs;
-          for (int j = 0; j < i; ++j) collect_atoms(parent.kids[j], refs);
-          ref = reference(refs, parent.op == Op::StartAfter);
-          break;
-        }
-      }
+      if (w.ref != WindowRef::Origin) ref = reference(w.ref_atoms, w.ref == WindowRef::StartOf);
       if (ref) {
-        for (int a : atoms) {
-          lo[a] = std::max(lo[a], *ref + w.lo);
-          hi[a] = std::min(hi[a], *ref + w.hi);
+        for (int a : w.atoms) {
+          lo[a] = std::max(lo[a], *ref + w.window.lo);
+          hi[a] = std::min(hi[a], *ref + w.window.hi);
         }
       } else {
-        carry.insert(&t);
+        carry.insert(w.node);
       }
-    }
-    for (std::size_t i = 0; i < t.kids.size(); ++i) {
-      path.emplace_back(&t, static_cast<int>(i));
-      windows(t.kids[i], path);
-      path.pop_back();
     }
   }
 
