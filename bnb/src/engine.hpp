@@ -27,6 +27,7 @@
 
 #include "dominance.hpp"
 #include "spaplan/bnb/tree_search.hpp"
+#include "spaplan/schedule/structure.hpp"
 
 namespace spaplan::bnb::detail {
 
@@ -70,6 +71,10 @@ struct Node {
   // start).
   bool start_after = false;
   const Term* term = nullptr;
+  // init() of this node per the term-structure module's rule.
+  schedule::structure::InitFrom init_from() const {
+    return schedule::structure::init_from(start_after ? Op::StartAfter : op);
+  }
 };
 
 // One way to fly an atom: vehicle and option.

@@ -100,7 +100,7 @@ void Engine::collect(int n) {
 void Engine::init_sets(int n, std::vector<std::vector<int>>& out) const {
   using schedule::structure::InitFrom;
   const Node& N = nodes_[n];
-  switch (schedule::structure::init_from(N.start_after ? Op::StartAfter : N.op)) {
+  switch (N.init_from()) {
     case InitFrom::Self:
       out.push_back({N.atom});
       return;

@@ -47,8 +47,8 @@ int Engine::build(const Term& t, int parent, int index, std::string& err) {
     for (const Term& k : t.kids) all_atoms = all_atoms && k.op == Op::Atom;
     nodes_[id].atom_alt = all_atoms;
   }
-  nodes_[id].serial = t.op == Op::Sync || t.op == Op::Seq;
-  nodes_[id].waits = t.op == Op::Sync || (t.op == Op::Seq && !assignment_);
+  nodes_[id].serial = schedule::structure::has_gaps(t.op);
+  nodes_[id].waits = nodes_[id].serial && !(t.op == Op::Seq && assignment_);
   nodes_[id].hi = static_cast<int>(term_atoms_.size());
   return id;
 }
@@ -130,7 +130,7 @@ void Engine::atom_tables() {
         if (k >= 1) bound_anc_[a].push_back({pn, P.op == Op::Sync ? P.delays[k - 1] : 0.0});
       }
       if (P.op == Op::Alt) alt_anc_[a].push_back({pn, k});
-      if (init_open && (P.op == Op::Seq || P.op == Op::Sync || P.start_after) && k >= 1) {
+      if (init_open && P.init_from() == schedule::structure::InitFrom::First && k >= 1) {
         if (P.op == Op::Sync) {
           init_sync_[a] = pn;
           init_kid_[a] = k;
