@@ -16,7 +16,8 @@ namespace {
 // Only test builds set this (tests/schedule/CMakeLists.txt): it breaks one
 // rule, so that a test can show the verifier rejecting what the broken
 // structure times. 1: an `S` has no gap (no order, no common start);
-// 2: relative windows are measured from the mission start.
+// 2: relative windows are measured from the mission start; 3: a `.` has no
+// gap (completion order).
 #ifndef SPAPLAN_STRUCTURE_MUTANT
 #define SPAPLAN_STRUCTURE_MUTANT 0
 #endif
@@ -67,7 +68,7 @@ spec::SourceLoc op_loc(const Term& t, std::size_t i) { return i < t.op_locs.size
 
 void walk_gaps(const Term& t, Sel sel, std::vector<Gap>& out) {
   if (t.op == Op::Atom || !any_selected(t, sel)) return;
-  if (has_gaps(t.op) && !(kMutant == 1 && t.op == Op::Sync)) {
+  if (has_gaps(t.op) && !(kMutant == 1 && t.op == Op::Sync) && !(kMutant == 3 && t.op == Op::Seq)) {
     for (std::size_t i = 0; i + 1 < t.kids.size(); ++i) {
       Gap g;
       g.node = &t;

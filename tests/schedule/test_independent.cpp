@@ -40,7 +40,7 @@ struct Case {
 const Case kCases[] = {
     {"A@v1 S B@v2", 1, "`S` at 1:6: B@v2 (atom 1) starts at 10 before A@v1 (atom 0) ends at 15"},
     {"A@v1 . B@v2 -[100,200]", 2, "B@v2 (atom 1) starts at 100, before 115 (100 s after the end of A@v1"},
-    {"A@v1 . B@v2", 0, ""},
+    {"A@v1 . B@v2", 3, "`.` at 1:6: B@v2 (atom 1) starts at 10 before A@v1 (atom 0) ends at 15"},
     {"A@v1 || B@v2 _[50,200]", 0, ""},
     {"A@v1 ~ B@v2 -[20,200]", 2, "B@v2 (atom 1) starts at 20, before 30 (20 s after the start of A@v1 (atom 0) at 10)"},
 };
