@@ -11,6 +11,8 @@ add_library(spaplan_schedule
   src/waypoints.cpp
   src/verify.cpp
   src/planner.cpp
+  src/options.cpp
+  src/stats.cpp
   src/enumerate.cpp
 )
 add_library(spaplan::schedule ALIAS spaplan_schedule)

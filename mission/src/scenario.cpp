@@ -56,6 +56,25 @@ const char* to_string(TravelModel t) {
   return "unknown";
 }
 
+namespace {
+template <class E>
+std::optional<E> from_word(const std::string& w, std::initializer_list<E> all) {
+  for (E e : all)
+    if (w == to_string(e)) return e;
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<CostKind> cost_kind_from_string(const std::string& w) {
+  return from_word(w, {CostKind::Cumulative, CostKind::Minmax});
+}
+std::optional<DotSemantics> dot_from_string(const std::string& w) {
+  return from_word(w, {DotSemantics::Completion, DotSemantics::Assignment});
+}
+std::optional<TravelModel> travel_from_string(const std::string& w) {
+  return from_word(w, {TravelModel::Auto, TravelModel::Euclid, TravelModel::Visibility, TravelModel::Dubins});
+}
+
 const char* to_string(TaskKind k) {
   switch (k) {
     case TaskKind::Point: return "point";

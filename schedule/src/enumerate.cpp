@@ -221,20 +221,24 @@ SolveResult EnumeratePlanner::solve(const Problem& p, const SolveOptions& o, con
   const bool proven = !stopped && truncated == 0;
   Plan plan = make_plan(p, best_a, best_t);
   plan.method = name();
-  plan.status = stopped ? stop.reason() : proven ? Status::Optimal : Status::Feasible;
-  plan.optimal = proven;
-  // A stopped enumeration proves no bound.
-  plan.lower_bound = proven ? plan.cost : -std::numeric_limits<double>::infinity();
   plan.stats = {{"candidates", evaluated}, {"infeasible_candidates", infeasible}, {"seconds", stop.elapsed()}};
-  if (truncated > 0) {
-    plan.stats["truncated_timings"] = truncated;
-    res.message = budget_note;
-  }
-  add_waypoints(p, plan, o.loiter);
-  res.status = plan.status;
-  res.lower_bound = plan.lower_bound;
-  res.plan = std::move(plan);
-  return res;
+  if (truncated > 0) plan.stats["truncated_timings"] = truncated;
+  // A stopped enumeration proves no bound.
+  finish_plan(p, plan, stopped ? stop.reason() : proven ? Status::Optimal : Status::Feasible,
+              proven ? plan.cost : -std::numeric_limits<double>::infinity(), o.loiter);
+  return result_of(std::move(plan), truncated > 0 ? budget_note : std::string());
+}
+
+PlannerSpecs EnumeratePlanner::specs() const {
+  PlannerSpecs s;
+  s.name = "enumerate";
+  s.summary = "every selection, option and order, timed exactly: the reference (small instances only)";
+  s.exact_completion = s.exact_assignment = true;
+  s.proves_infeasible = true;
+  s.stats = {{"candidates", StatKind::Count, "schedules evaluated"},
+             {"infeasible_candidates", StatKind::Count, "of those, the ones without a timing"},
+             {"truncated_timings", StatKind::Count, "candidates timed only up to the timing's budget"}};
+  return s;
 }
 
 }  // namespace spaplan::schedule

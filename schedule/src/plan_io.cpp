@@ -7,7 +7,7 @@
 // (`plans/p.json: vehicles[0]...`, `plans/p.json:3:7: invalid JSON: ...`).
 //
 // Optional members and their defaults: dot ("completion"), method (""),
-// lower_bound (0; null: none proven, read as -infinity), optimal (status == "optimal"), status ("optimal" when
+// lower_bound (0; null: none proven, read as -infinity), optimal (status == "optimal"; refused when it disagrees with a given status), status ("optimal" when
 // optimal is true, else "feasible"), stats ({}), and per schedule item atom
 // (-1, not given; omitted on output when -1), option (0), arrive (start),
 // loiter (start - arrive); waypoints ([]). A schedule item may repeat its
@@ -147,13 +147,17 @@ Plan from_json(const json& j) {
   });
   const json* optimal = ji::find(j, "optimal");
   const json* status = ji::find(j, "status");
-  if (optimal != nullptr) p.optimal = ji::get_bool(*optimal, "optimal");
+  const bool says_optimal = optimal != nullptr && ji::get_bool(*optimal, "optimal");
   if (status != nullptr) {
     p.status = static_cast<Status>(ji::get_choice(*status, "status", kStatusNames));
+    // The two fields say one thing; a file where they disagree is not ours.
+    if (optimal != nullptr && says_optimal != p.optimal())
+      fail("optimal", fmt::format("{} disagrees with status \"{}\" (optimal is true exactly when the status is "
+                                  "\"optimal\")",
+                                  says_optimal ? "true" : "false", to_string(p.status)));
   } else {
-    p.status = p.optimal ? Status::Optimal : Status::Feasible;
+    p.status = says_optimal ? Status::Optimal : Status::Feasible;
   }
-  if (optimal == nullptr) p.optimal = p.status == Status::Optimal;
   const json& vehicles = ji::as_array(ji::require(j, "", "vehicles"), "vehicles");
   std::unordered_map<std::string, std::string> seen;
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
@@ -188,7 +192,7 @@ J build(const Plan& p) {
   j["method"] = p.method;
   j["cost"] = bound_json<J>(p.cost);
   j["lower_bound"] = bound_json<J>(p.lower_bound);
-  j["optimal"] = p.optimal;
+  j["optimal"] = p.optimal();
   j["status"] = to_string(p.status);
   J vehicles = J::array();
   for (const VehiclePlan& v : p.vehicles) {

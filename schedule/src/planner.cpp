@@ -1,6 +1,8 @@
 #include "spaplan/schedule/planner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace spaplan::schedule {
 
@@ -16,7 +18,7 @@ Termination Termination::node_limit(long long nodes) {
 }
 Termination Termination::flag(const std::atomic<bool>* stop) {
   Termination t;
-  t.flag_ = stop;
+  if (stop) t.flags_.push_back(stop);
   return t;
 }
 Termination Termination::memory_limit(std::size_t bytes) {
@@ -31,8 +33,10 @@ Termination Termination::operator|(const Termination& o) const {
   if (o.seconds_) t.seconds_ = t.seconds_ ? std::min(*t.seconds_, *o.seconds_) : *o.seconds_;
   if (o.nodes_) t.nodes_ = t.nodes_ ? std::min(*t.nodes_, *o.nodes_) : *o.nodes_;
   if (o.bytes_) t.bytes_ = t.bytes_ ? std::min(*t.bytes_, *o.bytes_) : *o.bytes_;
-  if (o.flag_) t.flag_ = o.flag_;  // one flag is enough: SIGINT
-  t.reason_ = std::make_shared<Status>(Status::Feasible);
+  for (const auto* f : o.flags_)
+    if (std::find(t.flags_.begin(), t.flags_.end(), f) == t.flags_.end()) t.flags_.push_back(f);
+  t.reasons_ = std::make_shared<std::vector<Status>>();
+  t.last_ = std::make_shared<Status>(Status::Feasible);
   return t;
 }
 
@@ -47,30 +51,44 @@ std::optional<double> Termination::time_left() const {
 
 std::optional<long long> Termination::nodes_allowed() const { return nodes_; }
 
-bool Termination::should_stop(long long nodes, std::size_t bytes) const {
-  if (flag_ && flag_->load(std::memory_order_relaxed)) {
-    *reason_ = Status::Interrupted;
-    return true;
-  }
-  if (nodes_ && nodes >= *nodes_) {
-    *reason_ = Status::NodeLimit;
-    return true;
-  }
-  if (bytes_ && bytes > *bytes_) {
-    *reason_ = Status::MemoryLimit;
-    return true;
-  }
-  if (seconds_ && elapsed() >= *seconds_) {
-    *reason_ = Status::TimeLimit;
-    return true;
-  }
-  return false;
+void Termination::fired(Status s) const {
+  if (std::find(reasons_->begin(), reasons_->end(), s) == reasons_->end()) reasons_->push_back(s);
 }
 
-std::optional<std::string> SolveOptions::get(const std::string& key) const {
-  for (auto it = extra.rbegin(); it != extra.rend(); ++it)
-    if (it->first == key) return it->second;
-  return std::nullopt;
+bool Termination::should_stop(long long nodes, std::size_t bytes) const {
+  // Every condition is asked and each one that holds is kept; the first in
+  // this order (a request, then the budgets, then the clock) names the stop.
+  std::optional<Status> first;
+  auto check = [&](bool holds, Status s) {
+    if (!holds) return;
+    fired(s);
+    if (!first) first = s;
+  };
+  check(std::any_of(flags_.begin(), flags_.end(), [](const auto* f) { return f->load(std::memory_order_relaxed); }),
+        Status::Interrupted);
+  check(nodes_ && nodes >= *nodes_, Status::NodeLimit);
+  check(bytes_ && bytes > *bytes_, Status::MemoryLimit);
+  check(seconds_ && elapsed() >= *seconds_, Status::TimeLimit);
+  if (!first) return false;
+  *last_ = *first;
+  return true;
+}
+
+void finish_plan(const Problem& p, Plan& plan, Status status, double lower_bound, LoiterPattern loiter) {
+  plan.status = status;
+  // A proven bound never exceeds the cost recomputed from the schedule.
+  plan.lower_bound = std::min(lower_bound, plan.cost);
+  if (std::isnan(plan.lower_bound)) plan.lower_bound = -std::numeric_limits<double>::infinity();
+  add_waypoints(p, plan, loiter);
+}
+
+SolveResult result_of(Plan plan, std::string message) {
+  SolveResult r;
+  r.status = plan.status;
+  r.lower_bound = plan.lower_bound;
+  r.message = std::move(message);
+  r.plan = std::move(plan);
+  return r;
 }
 
 }  // namespace spaplan::schedule

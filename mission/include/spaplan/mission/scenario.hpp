@@ -69,6 +69,11 @@ const char* to_string(CostKind);
 const char* to_string(DotSemantics);
 const char* to_string(TravelModel);
 const char* to_string(TaskKind);
+// The inverses of to_string (the words of the file format and the CLI);
+// nullopt for any other word.
+std::optional<CostKind> cost_kind_from_string(const std::string&);
+std::optional<DotSemantics> dot_from_string(const std::string&);
+std::optional<TravelModel> travel_from_string(const std::string&);
 
 struct Scenario {
   std::string name;

@@ -11,7 +11,7 @@ class EnumeratePlanner : public Planner {
  public:
   // Instances with more candidate schedules than this are refused.
   static constexpr double kMaxCandidates = 2e6;
-  std::string name() const override { return "enumerate"; }
+  PlannerSpecs specs() const override;
   SolveResult solve(const Problem& p, const SolveOptions& o, const Termination& stop) override;
 };
 

@@ -52,8 +52,9 @@ struct Plan {
   std::string method;
   double cost = 0;
   double lower_bound = 0;  // -infinity: no bound proven (written as null)
-  bool optimal = false;
   Status status = Status::Feasible;
+  // The file's "optimal" field: the status says it (no second flag to keep in step).
+  bool optimal() const { return status == Status::Optimal; }
   std::vector<VehiclePlan> vehicles;  // one per scenario vehicle, in scenario order
   nlohmann::json stats = nlohmann::json::object();
 };

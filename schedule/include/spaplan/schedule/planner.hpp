@@ -1,4 +1,5 @@
-// The planner contract (docs/architecture.md, "Adding a planner", says what a planner must keep).
+// The planner contract (docs/architecture.md, "Adding a planner", says what a
+// planner must keep; docs/formats.md, "Certificates", what each status claims).
 #pragma once
 
 #include <atomic>
@@ -9,14 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "spaplan/schedule/options.hpp"
 #include "spaplan/schedule/plan.hpp"
 #include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/stats.hpp"
 #include "spaplan/schedule/timing.hpp"
 
 namespace spaplan::schedule {
 
 // Combinable termination conditions (OMPL style): a planner polls
-// `should_stop()`; the first condition that fires names the status.
+// `should_stop()`. Every condition that has fired is kept (`reasons()`);
+// the first of those that held on the stopping poll names the status.
 class Termination {
  public:
   Termination() = default;
@@ -24,46 +28,94 @@ class Termination {
   static Termination node_limit(long long nodes);
   static Termination flag(const std::atomic<bool>* stop);  // e.g. SIGINT
   static Termination memory_limit(std::size_t bytes);       // search memory ceiling
+  // Both conditions: the tighter limit of each kind, every flag.
   Termination operator|(const Termination& other) const;
 
   // nodes: the planner's own counter; bytes: its live search memory.
   bool should_stop(long long nodes = 0, std::size_t bytes = 0) const;
-  // Why it stopped (after should_stop returned true).
-  Status reason() const { return *reason_; }
+  // Why it stopped (after should_stop returned true): of the conditions
+  // that held on that poll, the first in the order flag, nodes, memory, time.
+  Status reason() const { return *last_; }
+  // Every condition that has held on some poll so far, each once, in the
+  // order they were first seen.
+  const std::vector<Status>& reasons() const { return *reasons_; }
   double elapsed() const;
   std::optional<double> time_left() const;  // seconds, for solvers with their own limit
   std::optional<long long> nodes_allowed() const;
 
  private:
+  void fired(Status s) const;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::optional<double> seconds_;
   std::optional<long long> nodes_;
   std::optional<std::size_t> bytes_;
-  const std::atomic<bool>* flag_ = nullptr;
-  std::shared_ptr<Status> reason_ = std::make_shared<Status>(Status::Feasible);
+  std::vector<const std::atomic<bool>*> flags_;
+  std::shared_ptr<std::vector<Status>> reasons_ = std::make_shared<std::vector<Status>>();
+  std::shared_ptr<Status> last_ = std::make_shared<Status>(Status::Feasible);
 };
 
 struct SolveOptions {
   LoiterPattern loiter = LoiterPattern::Hexagon;
   bool verbose = false;
   std::function<void(const std::string&)> log;  // solver log sink; null: quiet
-  // Method-specific settings by name (e.g. "refine" -> "ipopt").
-  std::vector<std::pair<std::string, std::string>> extra;
-  std::optional<std::string> get(const std::string& key) const;
+  // The method's own settings, typed and declared in its PlannerSpecs::options
+  // (e.g. "refine" -> "ipopt").
+  OptionValues values;
 };
 
+// What a planner can do, declared once: the CLI, `bench`, the docs and the
+// tests read it instead of lists of names.
+struct PlannerSpecs {
+  std::string name;     // the --method name
+  std::string summary;  // one line for --help and the docs
+  // Proves the optimum (status optimal) when it runs to completion, under
+  // completion / assignment semantics of `.`.
+  bool exact_completion = false;
+  bool exact_assignment = false;
+  // Plans under `--dot assignment` at all (else the call fails).
+  bool dot_assignment = true;
+  // Takes time windows and `~` (every planner does: the timing is shared).
+  bool windows = true;
+  // Proves `infeasible` whenever the problem is (when run without limits).
+  bool proves_infeasible = false;
+  // Reports a finite lower_bound when it stops early.
+  bool proves_bounds = false;
+  // Honours the refinement options (`--refine`, `--energy-weight`).
+  bool refines = false;
+  std::vector<OptionSpec> options;  // the options it reads
+  std::vector<StatSpec> stats;      // the stats it writes (besides the common ones)
+
+  bool exact(mission::DotSemantics dot) const {
+    return dot == mission::DotSemantics::Completion ? exact_completion : exact_assignment;
+  }
+};
+
+// The outcome of a call. As in HiGHS (HighsStatus vs HighsModelStatus),
+// whether the call worked is kept apart from what it established about the
+// problem: `ok()` is false exactly when the call failed (status Error,
+// `message` says why; no plan, no claim). Otherwise `status` is the model
+// status; docs/formats.md, "Certificates", says for each which come with a
+// plan and what cost, lower_bound and gap then mean.
 struct SolveResult {
   Status status = Status::Error;
   std::optional<Plan> plan;  // the best plan found (absent: none)
-  double lower_bound = 0;
-  std::string message;       // why infeasible / what failed
+  double lower_bound = 0;    // proven bound on the optimum (-inf: none)
+  std::string message;       // why infeasible / what failed / a note
+  bool ok() const { return status != Status::Error; }
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
-  virtual std::string name() const = 0;
+  virtual PlannerSpecs specs() const = 0;
+  std::string name() const { return specs().name; }
   virtual SolveResult solve(const Problem& p, const SolveOptions& o, const Termination& stop) = 0;
 };
+
+// The one way a planner finishes a plan it found: status, the bound clamped
+// to the cost (a bound above the cost is no bound: min; NaN: none),
+// waypoints, and the result carrying both.
+void finish_plan(const Problem& p, Plan& plan, Status status, double lower_bound, LoiterPattern loiter);
+SolveResult result_of(Plan plan, std::string message = {});
 
 }  // namespace spaplan::schedule
