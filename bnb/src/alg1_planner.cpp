@@ -113,4 +113,16 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
   return detail::make_result(p, o, total, name(), status, lb, stats, "");
 }
 
+schedule::PlannerSpecs Alg1Planner::specs() const {
+  schedule::PlannerSpecs s;
+  s.name = "alg1";
+  s.summary = "Algorithm 1 of Nguyen et al. (ADHS 2018): the segments between top-level S one after another";
+  s.proves_bounds = true;  // the root bound of the whole problem
+  s.stats = detail::search_stat_specs();
+  s.stats.push_back({"psi", schedule::StatKind::Number, "the paper's completion-time figure"});
+  s.stats.push_back({"segments", schedule::StatKind::Count, "segments between top-level S"});
+  s.stats.push_back({"segment_psi", schedule::StatKind::List, "psi of each segment"});
+  return s;
+}
+
 }  // namespace spaplan::bnb

@@ -14,4 +14,14 @@ schedule::SolveResult GreedyPlanner::solve(const schedule::Problem& p, const sch
   return detail::make_result(p, o, r.best, name(), status, r.lower_bound, detail::stats_json(r.stats), r.message);
 }
 
+schedule::PlannerSpecs GreedyPlanner::specs() const {
+  schedule::PlannerSpecs s;
+  s.name = "greedy";
+  s.summary = "the tree search's first dive: one plan, fast, never claimed optimal";
+  s.proves_infeasible = true;  // an empty root (nothing to dive into) is a proof
+  s.proves_bounds = true;      // the root bound
+  s.stats = detail::search_stat_specs();
+  return s;
+}
+
 }  // namespace spaplan::bnb

@@ -42,17 +42,26 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
   if (t.truncated && status == schedule::Status::Optimal) status = schedule::Status::Feasible;
   schedule::Plan plan = schedule::make_plan(p, *a, t);
   plan.method = method;
-  plan.status = status;
-  plan.optimal = status == schedule::Status::Optimal;
+  plan.stats = stats;
   // The cost is recomputed from the schedule; a proven bound never exceeds it
   // (and equals it when optimal).
-  plan.lower_bound = plan.optimal ? plan.cost : std::min(lower_bound, plan.cost);
-  if (std::isnan(plan.lower_bound)) plan.lower_bound = -std::numeric_limits<double>::infinity();
-  plan.stats = stats;
-  schedule::add_waypoints(p, plan, o.loiter);
-  res.lower_bound = plan.lower_bound;
-  res.plan = std::move(plan);
-  return res;
+  const bool optimal = status == schedule::Status::Optimal;
+  schedule::finish_plan(p, plan, status, optimal ? plan.cost : lower_bound, o.loiter);
+  return schedule::result_of(std::move(plan), message);
+}
+
+std::vector<schedule::StatSpec> search_stat_specs() {
+  using schedule::StatKind;
+  return {{"nodes", StatKind::Count, "search nodes expanded"},
+          {"pruned", StatKind::Count, "nodes cut by the bound or by dominance"},
+          {"incumbents", StatKind::Count, "improving plans found"},
+          {"seconds_to_first", StatKind::Seconds, "time to the first plan"},
+          {"seconds_to_best", StatKind::Seconds, "time to the best plan"},
+          {"max_depth", StatKind::Count, "deepest partial trace"},
+          {"dominated", StatKind::Count, "of the pruned nodes, the cuts by dominance"},
+          {"infeasible_leaves", StatKind::Count, "complete traces without a timing"},
+          {"truncated_leaves", StatKind::Count, "leaves timed only up to the timing's budget"},
+          {"root_bound", StatKind::Number, "the lower bound at the root"}};
 }
 
 }  // namespace spaplan::bnb::detail

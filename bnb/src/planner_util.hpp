@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "spaplan/bnb/tree_search.hpp"
 
@@ -18,5 +19,8 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
                                   const std::optional<schedule::Assignment>& a, const std::string& method,
                                   schedule::Status status, double lower_bound, const nlohmann::json& stats,
                                   const std::string& message);
+
+// The stats of stats_json, declared (PlannerSpecs::stats).
+std::vector<schedule::StatSpec> search_stat_specs();
 
 }  // namespace spaplan::bnb::detail

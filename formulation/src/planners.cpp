@@ -50,11 +50,8 @@ SolveResult error(std::string message) {
 // the common stats.
 SolveResult finish(const schedule::Problem& p, const schedule::SolveOptions& o, const schedule::Termination& stop,
                    Plan plan, Status status, double lower_bound, const char* proved_by, std::string message) {
-  plan.status = status;
-  plan.optimal = status == Status::Optimal;
-  plan.lower_bound = std::min(lower_bound, plan.cost);
+  schedule::finish_plan(p, plan, status, lower_bound, o.loiter);
   plan.stats["proved_by"] = proved_by;
-  schedule::add_waypoints(p, plan, o.loiter);
   std::string note = refine_plan(p, plan, o, stop);
   if (!note.empty()) message += (message.empty() ? "" : "; ") + note;
   // No bound, no gap (e.g. after a refinement without a bound for variable
@@ -64,12 +61,7 @@ SolveResult finish(const schedule::Problem& p, const schedule::SolveOptions& o, 
   else
     plan.stats["gap"] = gap_of(plan.cost, plan.lower_bound);
   plan.stats["seconds"] = stop.elapsed();
-  SolveResult r;
-  r.status = plan.status;
-  r.lower_bound = plan.lower_bound;
-  r.message = std::move(message);
-  r.plan = std::move(plan);
-  return r;
+  return schedule::result_of(std::move(plan), std::move(message));
 }
 
 struct Incumbent {
@@ -177,14 +169,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   const bool refining = req.options.has_value();
 
   // A deterministic budget, so the same input always takes the same path.
-  long long nodes = kNodeBudget;
-  if (auto b = o.get("node_budget")) {
-    try {
-      nodes = std::stoll(*b);
-    } catch (const std::exception&) {
-      return error(fmt::format("exact: node_budget: expected a number of nodes, got \"{}\"", *b));
-    }
-  }
+  const long long nodes = o.values.get_int("node_budget").value_or(kNodeBudget);
   auto external = [](Status s) {
     return s == Status::TimeLimit || s == Status::Interrupted || s == Status::MemoryLimit;
   };
@@ -335,6 +320,80 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   plan.method = name();
   plan.stats = stats;
   return finish(p, o, stop, std::move(plan), status, lb, proved_by, message);
+}
+
+namespace {
+
+// The stats of the MILP stage and of the tree search's incumbent before it.
+std::vector<schedule::StatSpec> milp_stat_specs() {
+  using schedule::StatKind;
+  std::vector<schedule::StatSpec> s = {
+      {"bnb_status", StatKind::Text, "status of the tree search stage"},
+      {"bnb_nodes", StatKind::Count, "nodes of the tree search stage"},
+      {"bnb_seconds", StatKind::Seconds, "time in the tree search stage"},
+      {"bnb_cost", StatKind::Number, "cost of the tree search's incumbent"},
+      {"milp_status", StatKind::Text, "Cbc's status (not_built: stopped while the model was built)"},
+      {"build_seconds", StatKind::Seconds, "time to build the model"},
+      {"variables", StatKind::Count, "model columns"},
+      {"binaries", StatKind::Count, "of those, binary"},
+      {"rows", StatKind::Count, "model rows"},
+      {"arcs", StatKind::Count, "order arcs in the model"},
+      {"horizon", StatKind::Number, "the time horizon of the big-M constraints"},
+      {"incumbent_cost", StatKind::Number, "cost of the start handed to Cbc"},
+      {"start_violation", StatKind::Number, "the start's largest violation of the model"},
+      {"start_valid", StatKind::Flag, "Cbc found the start feasible"},
+      {"start_accepted", StatKind::Flag, "Cbc took the start"},
+      {"cbc_start_objective", StatKind::Number, "the start's objective in Cbc"},
+      {"start_outcome", StatKind::Text, "what became of the start"},
+      {"nodes", StatKind::Count, "Cbc's branch-and-bound nodes"},
+      {"milp_seconds", StatKind::Seconds, "time in Cbc"},
+      {"milp_objective", StatKind::Number, "Cbc's objective"},
+      {"milp_bound", StatKind::Number, "Cbc's bound"},
+      {"retimed_cost", StatKind::Number, "cost of Cbc's solution timed exactly"},
+      {"gap", StatKind::Number, "(cost - lower_bound) / cost"},
+      {"proved_by", StatKind::Text, "what proved the bound: bnb, milp, bounds or none"}};
+  for (auto& r : refine_stat_specs()) s.push_back(std::move(r));
+  return s;
+}
+
+}  // namespace
+
+schedule::PlannerSpecs MilpPlanner::specs() const {
+  schedule::PlannerSpecs s;
+  s.name = "milp";
+  s.summary = "the tree search's first plan, then the MILP (Cbc) warm-started with it; completion semantics only";
+  s.exact_completion = true;
+  s.dot_assignment = false;
+  s.proves_infeasible = true;
+  s.proves_bounds = true;
+  s.refines = true;
+  s.options = refine_option_specs();
+  s.stats = milp_stat_specs();
+  return s;
+}
+
+schedule::PlannerSpecs ExactPlanner::specs() const {
+  schedule::PlannerSpecs s;
+  s.name = "exact";
+  s.summary = "staged: the tree search within a node budget, the MILP, the tree search again with the best cost";
+  s.exact_completion = s.exact_assignment = true;
+  s.proves_infeasible = true;
+  s.proves_bounds = true;
+  s.refines = true;
+  schedule::OptionSpec budget;
+  budget.name = "node_budget";
+  budget.type = schedule::OptionType::Int;
+  budget.min = 0;
+  budget.default_text = std::to_string(kNodeBudget);
+  budget.help = "nodes of the first tree-search stage (deterministic, so the same input takes the same path)";
+  s.options = {budget};
+  for (auto& r : refine_option_specs()) s.options.push_back(std::move(r));
+  s.stats = milp_stat_specs();
+  s.stats.push_back({"stages", schedule::StatKind::List, "the stages run, in order"});
+  s.stats.push_back({"bnb2_status", schedule::StatKind::Text, "status of the second tree search"});
+  s.stats.push_back({"bnb2_nodes", schedule::StatKind::Count, "nodes of the second tree search"});
+  s.stats.push_back({"bnb2_seconds", schedule::StatKind::Seconds, "time in the second tree search"});
+  return s;
 }
 
 }  // namespace spaplan::formulation

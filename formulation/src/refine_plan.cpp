@@ -23,31 +23,19 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::optional<double> parse_double(const std::string& s) {
-  double v = 0;
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 }  // namespace
 
 RefineRequest refine_request(const schedule::SolveOptions& o) {
   RefineRequest req;
-  const auto backend = o.get("refine");
-  const auto weight = o.get("energy_weight");
+  const auto backend = o.values.get_choice("refine");
+  const auto w = o.values.get_double("energy_weight");
   if (backend && *backend != "none" && *backend != "ipopt" && *backend != "nlopt") {
     req.error = fmt::format("--refine: unknown NLP backend \"{}\" (expected ipopt, nlopt or none)", *backend);
     return req;
   }
-  std::optional<double> w;
-  if (weight) {
-    w = parse_double(*weight);
-    if (!w || *w < 0) {
-      req.error = fmt::format("--energy-weight: expected a non-negative number, got \"{}\"", *weight);
-      return req;
-    }
+  if (w && !(std::isfinite(*w) && *w >= 0)) {
+    req.error = fmt::format("--energy-weight: expected a non-negative number, got \"{}\"", *w);
+    return req;
   }
   if (backend && *backend == "none") {
     if (w) req.error = "--energy-weight needs a refinement: give --refine ipopt or nlopt";
@@ -174,7 +162,7 @@ std::string refine_plan(const Problem& p, Plan& plan, const schedule::SolveOptio
   plan.stats["assignment"] = {{"status", schedule::to_string(plan.status)},
                               {"cost", plan.cost},
                               {"lower_bound", plan.lower_bound},
-                              {"optimal", plan.optimal},
+                              {"optimal", plan.optimal()},
                               {"proved_by", assignment_proof}};
   plan.stats["lower_bound_nominal"] = nominal_bound;
   std::string note;
@@ -203,13 +191,53 @@ std::string refine_plan(const Problem& p, Plan& plan, const schedule::SolveOptio
   const bool proved = b.by != "none" && b.value >= plan.cost - tol;
   plan.lower_bound = std::min(b.value, plan.cost);
   plan.status = proved ? Status::Optimal : assignment_status == Status::Optimal ? Status::Feasible : assignment_status;
-  plan.optimal = plan.status == Status::Optimal;
   plan.stats["proved_by"] = !proved ? "none" : b.by == "nominal" ? assignment_proof : b.by;
   plan.stats["lower_bound_by"] = b.by;
   // Flat, like the stages' figures (bnb_nodes, ...), so that --deterministic
   // drops the wall-clock one.
   for (auto it = b.stats.begin(); it != b.stats.end(); ++it) plan.stats["max_speed_" + it.key()] = it.value();
   return note;
+}
+
+std::vector<schedule::OptionSpec> refine_option_specs() {
+  using schedule::OptionType;
+  schedule::OptionSpec backend;
+  backend.name = "refine";
+  backend.flag = "--refine";
+  backend.type = OptionType::Choice;
+  backend.choices = {"ipopt", "nlopt", "none"};
+  backend.default_text = "none";
+  backend.help = "Refine loiters and leg speeds with an NLP (methods milp, exact; default none)";
+  schedule::OptionSpec weight;
+  weight.name = "energy_weight";
+  weight.flag = "--energy-weight";
+  weight.type = OptionType::Double;
+  weight.min = 0;
+  weight.default_text = "none";
+  weight.help = "Refine to minimize time objective + W * energy (J) instead of energy under the time cap";
+  return {backend, weight};
+}
+
+std::vector<schedule::StatSpec> refine_stat_specs() {
+  using schedule::StatKind;
+  return {{"refine", StatKind::Object, "the refinement's certificate (backend, status, what was minimized)"},
+          {"refine_status", StatKind::Text, "the NLP's status, or not_applied"},
+          {"refine_seconds", StatKind::Seconds, "time in the NLP"},
+          {"assignment", StatKind::Object, "the assignment stage's certificate before the refinement"},
+          {"lower_bound_nominal", StatKind::Number, "the assignment stage's bound (nominal speeds)"},
+          {"lower_bound_by", StatKind::Text, "what proved the bound under variable speeds"},
+          {"max_speed_status", StatKind::Text, "status of the max-speed bound search"},
+          {"max_speed_nodes", StatKind::Count, "nodes of the max-speed bound search"},
+          {"max_speed_seconds", StatKind::Seconds, "time in the max-speed bound search"},
+          {"max_speed_lower_bound", StatKind::Number, "the max-speed bound (null: none)"},
+          {"energy", StatKind::Number, "the refined plan's energy (J)"},
+          {"energy_nominal", StatKind::Number, "the nominal plan's energy (J)"},
+          {"loiter", StatKind::Number, "the refined plan's total loiter (s)"},
+          {"loiter_nominal", StatKind::Number, "the nominal plan's total loiter (s)"},
+          {"cost_nominal", StatKind::Number, "the nominal plan's cost"},
+          {"leg_speeds", StatKind::Object, "each leg's speed by vehicle in flight order (null: a leg of length 0)"},
+          {"leg_lengths", StatKind::Object, "each leg's length by vehicle in flight order"},
+          {"energy_weight", StatKind::Number, "the weight of energy in the minimized objective"}};
 }
 
 }  // namespace spaplan::formulation

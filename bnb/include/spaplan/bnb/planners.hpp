@@ -1,4 +1,4 @@
-// The planners built on the tree search (registered in app/planners.cpp).
+// The planners built on the tree search (registered in pipeline/src/registry.cpp).
 #pragma once
 
 #include "spaplan/schedule/planner.hpp"
@@ -9,7 +9,7 @@ namespace spaplan::bnb {
 // the root bound.
 class GreedyPlanner : public schedule::Planner {
  public:
-  std::string name() const override { return "greedy"; }
+  schedule::PlannerSpecs specs() const override;
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& stop) override;
 };
@@ -17,7 +17,7 @@ class GreedyPlanner : public schedule::Planner {
 // The full branch and bound: optimal when it completes, anytime otherwise.
 class BnbPlanner : public schedule::Planner {
  public:
-  std::string name() const override { return "bnb"; }
+  schedule::PlannerSpecs specs() const override;
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& stop) override;
 };
@@ -27,7 +27,7 @@ class BnbPlanner : public schedule::Planner {
 // status feasible; stats "psi" is the paper's completion-time figure.
 class Alg1Planner : public schedule::Planner {
  public:
-  std::string name() const override { return "alg1"; }
+  schedule::PlannerSpecs specs() const override;
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& stop) override;
 };

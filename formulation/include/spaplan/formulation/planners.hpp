@@ -6,11 +6,11 @@
 namespace spaplan::formulation {
 
 // The tree search's first incumbent, then the MILP (Cbc) warm-started with
-// it. Completion semantics only. Honours SolveOptions::extra "refine" and
+// it. Completion semantics only. Honours the options "refine" and
 // "energy_weight" (see refine.hpp).
 class MilpPlanner : public schedule::Planner {
  public:
-  std::string name() const override { return "milp"; }
+  schedule::PlannerSpecs specs() const override;
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& stop) override;
 };
@@ -23,14 +23,14 @@ class MilpPlanner : public schedule::Planner {
 // then the optional refinement. Completion semantics; under assignment
 // semantics only stage 1 runs. Stats: "gap" = (cost - lower_bound) / cost,
 // "proved_by" = "bnb", "milp", "bounds" (the stages' bounds meet) or "none",
-// and "stages" (the stages run). SolveOptions::extra "node_budget"
-// overrides the budget.
+// and "stages" (the stages run). The option "node_budget" overrides
+// the budget.
 class ExactPlanner : public schedule::Planner {
  public:
   static constexpr long long kNodeBudget = 50000;
   static constexpr double kMilpShare = 1.0 / 3.0;
   static constexpr long long kMilpNodes = 20000;
-  std::string name() const override { return "exact"; }
+  schedule::PlannerSpecs specs() const override;
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& stop) override;
 };

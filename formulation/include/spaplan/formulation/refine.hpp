@@ -80,13 +80,18 @@ double plan_energy(const schedule::Problem& p, const schedule::Plan& plan);
 // Objectives without an atom index are matched as the verifier does.
 schedule::Assignment assignment_of(const schedule::Problem& p, const schedule::Plan& plan);
 
-// Reads "refine" (ipopt | nlopt | none) and "energy_weight" from
-// SolveOptions::extra. Returns an error message for bad values.
+// Reads the options "refine" (ipopt | nlopt | none) and "energy_weight"
+// (declared by refine_option_specs). Returns an error message for bad values.
 struct RefineRequest {
   std::optional<RefineOptions> options;  // nullopt: no refinement
   std::string error;
 };
 RefineRequest refine_request(const schedule::SolveOptions& o);
+
+// The declarations of those options and of the stats a refinement writes
+// (for the specs of the planners that refine).
+std::vector<schedule::OptionSpec> refine_option_specs();
+std::vector<schedule::StatSpec> refine_stat_specs();
 
 // Refines `plan` in place when the options ask for it. Its cost, status,
 // optimal and lower_bound then describe the refined plan under variable
