@@ -11,6 +11,7 @@ add_library(spaplan_app_lib STATIC
   cmd_replan.cpp
   cmd_amase.cpp
   cmd_serve.cpp
+  cmd_options.cpp
 )
 target_include_directories(spaplan_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spaplan_app_lib PUBLIC spaplan::schedule spaplan::interop spaplan::bnb spaplan::formulation spaplan::render spaplan::flight spaplan::replan spaplan::service CLI11::CLI11 fmt::fmt PRIVATE spaplan::bench spaplan_warnings)

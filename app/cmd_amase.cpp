@@ -63,9 +63,7 @@ int run_flown_check(const CheckArgs& a) {
   set_travel(s, a.travel);
   const interop::LocalFrame frame = interop::LocalFrame::of(s);
   mission::Mission m(std::move(s));
-  const auto dot = a.dot.empty() ? m.scenario().dot
-                   : a.dot == "assignment" ? mission::DotSemantics::Assignment
-                                           : mission::DotSemantics::Completion;
+  const auto dot = dot_or(a.dot, m.scenario().dot);
   const schedule::Problem p = schedule::bind(m, plan.objective, dot);
   const interop::AmaseRecord record = interop::read_amase_record(a.record);
   flight::CheckOptions o;

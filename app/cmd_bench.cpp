@@ -86,8 +86,7 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
   o.time_limit = a.time_limit;
   o.isolate = !a.in_process;
   o.grace = a.grace;
-  if (!a.objective.empty())
-    o.objective = a.objective == "minmax" ? mission::CostKind::Minmax : mission::CostKind::Cumulative;
+  o.objective = mission::cost_kind_from_string(a.objective);
 
   // The instances: the scenario files given, else the generated grid.
   std::vector<bench::Instance> instances;

@@ -46,12 +46,8 @@ int run_replan(const ReplanArgs& a) {
   rq.plan_source = a.plan;
   if (!a.states.empty()) rq.states = replan::read_states_file(a.states);
   // The mission being flown: by default the old plan's cost and `.`.
-  auto cost = a.objective.empty()       ? old.objective
-              : a.objective == "minmax" ? mission::CostKind::Minmax
-                                        : mission::CostKind::Cumulative;
-  auto dot = a.dot.empty()           ? old.dot
-             : a.dot == "assignment" ? mission::DotSemantics::Assignment
-                                     : mission::DotSemantics::Completion;
+  const auto cost = objective_or(a.objective, old.objective);
+  const auto dot = dot_or(a.dot, old.dot);
   schedule::Problem p = schedule::bind(m, cost, dot);
   auto planner = make_planner(a.method);
   if (!planner) throw mission::InputError("--method", fmt::format("unknown method \"{}\"", a.method));
@@ -62,7 +58,7 @@ int run_replan(const ReplanArgs& a) {
   if (a.memory_limit_mb > 0)
     stop = stop | schedule::Termination::memory_limit(static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024));
   schedule::SolveOptions opts;
-  opts.loiter = a.loiter == "circle" ? schedule::LoiterPattern::Circle : schedule::LoiterPattern::Hexagon;
+  opts.loiter = loiter_of(a.loiter);
   opts.verbose = a.verbose;
   if (a.verbose) opts.log = [](const std::string& line) { std::cerr << line << "\n"; };
 
@@ -82,7 +78,7 @@ int run_replan(const ReplanArgs& a) {
   schedule::Plan& plan = *r.plan;
   if (!r.unchanged) {
     plan.stats["seconds"] = stop.elapsed();
-    if (a.deterministic) drop_wall_clock(plan.stats);
+    if (a.deterministic) drop_wall_clock(plan.stats, a.method);
   }
   // The whole plan, past and future, is checked before it is written.
   auto errs = schedule::verify(p, plan);

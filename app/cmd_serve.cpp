@@ -52,7 +52,7 @@ int run_serve(const ServeArgs& a) {
   o.work_dir = a.work_dir;
   o.import.uxas_cfg = a.uxas_cfg;
   o.loiter_seconds = a.holds == "seconds";
-  if (!a.objective.empty()) o.objective = a.objective == "minmax" ? mission::CostKind::Minmax : mission::CostKind::Cumulative;
+  o.objective = mission::cost_kind_from_string(a.objective);
   const std::string method = a.method;
   o.make_planner = [method] { return make_planner(method); };
   o.stop = &interrupted();

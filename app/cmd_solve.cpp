@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <iostream>
@@ -33,7 +34,7 @@ struct SolveArgs {
   long long node_limit = -1;
   double time_limit = -1;
   double memory_limit_mb = -1;
-  std::vector<std::pair<std::string, std::string>> extra;
+  std::shared_ptr<schedule::OptionValues> values = std::make_shared<schedule::OptionValues>();
   UxasChoice uxas;
 };
 
@@ -43,12 +44,8 @@ int run_solve(const SolveArgs& a) {
   mission::Scenario s = load_scenario(a.scenario, &spec_origin, a.uxas, &cfg_nodes);
   set_travel(s, a.travel);
   mission::Mission m(std::move(s));
-  auto cost = a.objective.empty() ? m.scenario().objective
-              : a.objective == "minmax" ? mission::CostKind::Minmax
-                                        : mission::CostKind::Cumulative;
-  auto dot = a.dot.empty() ? m.scenario().dot
-             : a.dot == "assignment" ? mission::DotSemantics::Assignment
-                                     : mission::DotSemantics::Completion;
+  const auto cost = objective_or(a.objective, m.scenario().objective);
+  const auto dot = dot_or(a.dot, m.scenario().dot);
   std::optional<schedule::Problem> bound;
   try {
     bound = schedule::bind(m, cost, dot);
@@ -80,17 +77,17 @@ int run_solve(const SolveArgs& a) {
   if (a.memory_limit_mb > 0)
     stop = stop | schedule::Termination::memory_limit(static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024));
   schedule::SolveOptions opts;
-  opts.loiter = a.loiter == "circle" ? schedule::LoiterPattern::Circle : schedule::LoiterPattern::Hexagon;
+  opts.loiter = loiter_of(a.loiter);
   opts.verbose = a.verbose;
   if (a.verbose) opts.log = [](const std::string& line) { std::cerr << line << "\n"; };
-  opts.extra = a.extra;
+  opts.values = *a.values;
 
   install_sigint_handler();
   schedule::SolveResult r = planner->solve(p, opts, stop);
   if (!r.plan) return report_no_plan(p, a.method, r, a.output, std::cerr);
   schedule::Plan& plan = *r.plan;
   plan.stats["seconds"] = stop.elapsed();
-  if (a.deterministic) drop_wall_clock(plan.stats);
+  if (a.deterministic) drop_wall_clock(plan.stats, a.method);
   // Every plan is checked against the semantics before it is printed.
   auto errs = schedule::verify(p, plan);
   if (!errs.empty()) {
@@ -110,8 +107,9 @@ int run_solve(const SolveArgs& a) {
   else if (!a.quiet)
     print_summary(plan, std::cout);
   if (!r.message.empty()) std::cerr << "note: " << r.message << "\n";
-  if ((opts.get("refine") || opts.get("energy_weight")) && !plan.stats.contains("refine"))
-    std::cerr << "note: --method " << a.method << " does not refine; --refine applies to milp and exact\n";
+  if ((opts.values.has("refine") || opts.values.has("energy_weight")) && !plan.stats.contains("refine"))
+    std::cerr << "note: --method " << a.method << " does not refine; --refine applies to "
+              << fmt::format("{}", fmt::join(refining_methods(), " and ")) << "\n";
   return plan.status == schedule::Status::Interrupted ? kInterrupted : kOk;
 }
 
@@ -161,15 +159,8 @@ void add_solve_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"hexagon", "circle"}))
       ->capture_default_str();
   add_uxas_options(*cmd, a->uxas);
-  // Read by the planners from SolveOptions::extra (see formulation/refine.hpp).
-  cmd->add_option_function<std::string>(
-         "--refine", [a](const std::string& v) { a->extra.emplace_back("refine", v); },
-         "Refine loiters and leg speeds with an NLP (methods milp, exact; default none)")
-      ->check(CLI::IsMember({"ipopt", "nlopt", "none"}));
-  cmd->add_option_function<double>(
-         "--energy-weight", [a](double w) { a->extra.emplace_back("energy_weight", fmt::format("{}", w)); },
-         "Refine to minimize time objective + W * energy (J) instead of energy under the time cap")
-      ->check(CLI::NonNegativeNumber);
+  // The planners' declared options that have a flag (--refine, --energy-weight).
+  add_planner_options(*cmd, a->values);
   cmd->callback([&run, a] { run = [a] { return run_solve(*a); }; });
 }
 

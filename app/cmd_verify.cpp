@@ -30,9 +30,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
       schedule::Plan plan = schedule::read_plan_file(a->plan);
       set_travel(s, a->travel);
       mission::Mission m(std::move(s));
-      auto dot = a->dot.empty() ? m.scenario().dot
-                 : a->dot == "assignment" ? mission::DotSemantics::Assignment
-                                          : mission::DotSemantics::Completion;
+      const auto dot = dot_or(a->dot, m.scenario().dot);
       schedule::Problem p = schedule::bind(m, plan.objective, dot);
       if (plan.vehicles.empty() && !std::isfinite(plan.cost)) {
         // The record a solve writes when it found no plan.

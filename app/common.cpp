@@ -20,10 +20,19 @@
 namespace spaplan::app {
 
 void set_travel(mission::Scenario& s, const std::string& travel) {
-  if (travel.empty()) return;
-  s.travel = travel == "euclid"       ? mission::TravelModel::Euclid
-             : travel == "visibility" ? mission::TravelModel::Visibility
-                                      : mission::TravelModel::Dubins;
+  if (auto t = mission::travel_from_string(travel)) s.travel = *t;
+}
+
+mission::CostKind objective_or(const std::string& word, mission::CostKind fallback) {
+  return mission::cost_kind_from_string(word).value_or(fallback);
+}
+
+mission::DotSemantics dot_or(const std::string& word, mission::DotSemantics fallback) {
+  return mission::dot_from_string(word).value_or(fallback);
+}
+
+schedule::LoiterPattern loiter_of(const std::string& word) {
+  return word == "circle" ? schedule::LoiterPattern::Circle : schedule::LoiterPattern::Hexagon;
 }
 
 void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<double> replanned_at) {
@@ -89,14 +98,9 @@ int report_no_plan(const schedule::Problem& p, const std::string& method, const 
   return kNoPlan;
 }
 
-void drop_wall_clock(nlohmann::json& stats) {
-  for (auto it = stats.begin(); it != stats.end();) {
-    const std::string& k = it.key();
-    if (k.find("seconds") != std::string::npos || k.rfind("time_to", 0) == 0)
-      it = stats.erase(it);
-    else
-      ++it;
-  }
+void drop_wall_clock(nlohmann::json& stats, const std::string& method) {
+  const schedule::PlannerSpecs* specs = find_planner(method);
+  schedule::drop_wall_clock(stats, specs ? specs->stats : std::vector<schedule::StatSpec>{});
 }
 
 mission::Scenario load_scenario(const std::string& path, std::string* spec_origin, const UxasChoice& uxas,
@@ -121,6 +125,46 @@ void add_uxas_options(CLI::App& cmd, UxasChoice& uxas) {
   cmd.add_option("--request", uxas.request,
                  "Automation request to plan when the folder has several: its file name (default: the one the UxAS "
                  "cfg sends last)");
+}
+
+namespace {
+
+// The validator of an option's flag: CLI11's own where one fits (their
+// messages are the ones users have seen), else the declared range.
+CLI::Validator validator_of(const schedule::OptionSpec& o) {
+  if (o.type == schedule::OptionType::Choice) return CLI::IsMember(o.choices);
+  if (o.type == schedule::OptionType::Double && o.min && *o.min == 0 && !o.max) return CLI::NonNegativeNumber;
+  return CLI::Validator(
+      [o](std::string& text) -> std::string {
+        std::string why;
+        return schedule::parse_option(o, text, &why) ? std::string() : why;
+      },
+      schedule::to_string(o.type));
+}
+
+}  // namespace
+
+void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionValues>& values) {
+  for (const RegisteredOption& r : planner_options()) {
+    const schedule::OptionSpec& o = r.spec;
+    if (o.flag.empty()) continue;
+    cmd.add_option_function<std::string>(
+           o.flag,
+           [values, o](const std::string& text) {
+             if (o.type == schedule::OptionType::Double) {
+               double v = 0;
+               CLI::detail::lexical_cast(text, v);  // validated above
+               values->set(o.name, v);
+             } else if (auto v = schedule::parse_option(o, text, nullptr)) {
+               values->set(o.name, *v);
+             }
+           },
+           o.help)
+        ->check(validator_of(o))
+        ->type_name(o.type == schedule::OptionType::Double ? "FLOAT"
+                    : o.type == schedule::OptionType::Int  ? "INT"
+                                                           : "TEXT");
+  }
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {

@@ -64,16 +64,38 @@ void install_sigint_handler();
 
 // `--travel euclid|visibility|dubins` over the scenario's model ("" keeps it).
 void set_travel(mission::Scenario& s, const std::string& travel);
+// `--objective`, `--dot` ("" keeps the fallback) and `--loiter`.
+mission::CostKind objective_or(const std::string& word, mission::CostKind fallback);
+mission::DotSemantics dot_or(const std::string& word, mission::DotSemantics fallback);
+schedule::LoiterPattern loiter_of(const std::string& word);
 
 // The plan as text, one line per objective; after a replan at `replanned_at`
 // each line says whether it is in the past or new.
 void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<double> replanned_at = std::nullopt);
 
-// `--deterministic`: the stats without wall-clock figures.
-void drop_wall_clock(nlohmann::json& stats);
+// `--deterministic`: the stats without wall-clock figures (those the
+// method's specs declare as seconds).
+void drop_wall_clock(nlohmann::json& stats, const std::string& method);
 
+// The planner registry (planners.cpp): each planner's declared specs, in
+// registry order; null / empty for an unknown method.
+const std::vector<schedule::PlannerSpecs>& planner_specs();
+const schedule::PlannerSpecs* find_planner(const std::string& method);
 std::unique_ptr<schedule::Planner> make_planner(const std::string& method);
 std::vector<std::string> planner_names();
+std::vector<std::string> refining_methods();
+// Every option a planner declares, once, with the methods that read it.
+struct RegisteredOption {
+  schedule::OptionSpec spec;
+  std::vector<std::string> methods;
+};
+std::vector<RegisteredOption> planner_options();
+const RegisteredOption* find_option(const std::vector<RegisteredOption>& all, const std::string& name);
+// The generated tables of docs/algorithms.md ("Planners and their options").
+std::string planners_markdown();
+std::string options_markdown();
+// The options that have a flag, on a subcommand, read into `values`.
+void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionValues>& values);
 
 // Subcommands register themselves on the app and return the flag telling
 // whether they were chosen; run_* executes.
@@ -87,5 +109,6 @@ void add_generate_command(CLI::App& app, Runner& run);
 void add_replan_command(CLI::App& app, Runner& run);
 void add_amase_commands(CLI::App& app, Runner& run);
 void add_serve_command(CLI::App& app, Runner& run);
+void add_options_command(CLI::App& app, Runner& run);
 
 }  // namespace spaplan::app

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   app::add_generate_command(app, run);
   app::add_amase_commands(app, run);
   app::add_serve_command(app, run);
+  app::add_options_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

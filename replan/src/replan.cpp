@@ -65,7 +65,6 @@ Plan merge(const schedule::Problem& original, const Plan& old, const Residual& r
   out.dot = residual_plan.dot;
   out.method = residual_plan.method;
   out.status = residual_plan.status;
-  out.optimal = residual_plan.optimal;
   out.stats = residual_plan.stats;
   std::vector<double> completion;
   for (int v = 0; v < m.vehicle_count(); ++v) {
