@@ -102,7 +102,11 @@ namespace {
 struct Wrap : schedule::Planner {
   enum Mode { Honest, Lying, Throwing, Overbound, Crashing, Hanging } mode;
   explicit Wrap(Mode m) : mode(m) {}
-  std::string name() const override { return "wrap"; }
+  schedule::PlannerSpecs specs() const override {
+    schedule::PlannerSpecs s;
+    s.name = "wrap";
+    return s;
+  }
   schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                               const schedule::Termination& s) override {
     if (mode == Throwing) throw std::runtime_error("boom");

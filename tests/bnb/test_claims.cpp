@@ -134,7 +134,7 @@ TEST_CASE("a timing cut short by its branch budget proves neither optimality nor
     CHECK(r.status != schedule::Status::Optimal);
     CHECK(r.status != schedule::Status::Infeasible);
     if (r.plan) {
-      CHECK_FALSE(r.plan->optimal);
+      CHECK_FALSE(r.plan->optimal());
       CHECK(schedule::verify(o.problem, *r.plan).empty());
       if (std::isfinite(r.plan->lower_bound)) CHECK(r.plan->lower_bound <= full.plan->cost + 1e-9);
     }

@@ -66,7 +66,7 @@ TEST_CASE("Algorithm 1 on the paper's scenarios") {
       REQUIRE(ra.plan);
       REQUIRE(rb.plan);
       CHECK(ra.status == schedule::Status::Feasible);
-      CHECK_FALSE(ra.plan->optimal);
+      CHECK_FALSE(ra.plan->optimal());
       CHECK(schedule::verify(p, *ra.plan).empty());
       CHECK(ra.plan->cost >= rb.plan->cost - 1e-6);
       REQUIRE(ra.plan->stats.contains("psi"));

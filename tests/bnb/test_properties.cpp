@@ -57,7 +57,7 @@ void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
   RC_ASSERT(b.plan.has_value());
   RC_LOG() << "bnb " << b.plan->cost << "\n" << schedule_text(*b.plan);
   RC_ASSERT(close(b.plan->cost, opt));
-  RC_ASSERT(b.plan->optimal);
+  RC_ASSERT(b.plan->optimal());
   RC_ASSERT(close(b.plan->lower_bound, b.plan->cost));
   RC_ASSERT(schedule::verify(p, *b.plan).empty());
 
@@ -81,7 +81,7 @@ void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
 
   // Without the dominance table: the same optimum.
   schedule::SolveOptions off;
-  off.extra = {{"dominance", "off"}};
+  off.values.set("dominance", false);
   const auto d = bb.solve(p, off, {});
   RC_ASSERT(d.plan.has_value());
   RC_ASSERT(close(d.plan->cost, opt));
@@ -185,7 +185,7 @@ TEST_CASE("bnb equals enumerate on random layered missions under assignment orde
     RC_ASSERT(close(b.plan->cost, e.plan->cost));
     RC_ASSERT(schedule::verify(f.problem, *b.plan).empty());
     schedule::SolveOptions off;
-    off.extra = {{"dominance", "off"}};
+    off.values.set("dominance", false);
     RC_ASSERT(close(bb.solve(f.problem, off, {}).plan->cost, e.plan->cost));
   });
 }

@@ -134,7 +134,7 @@ TEST_CASE("node limit 0 returns the greedy plan; the limits give their statuses"
   CHECK(r0.plan->cost == rg.plan->cost);
   CHECK(r0.plan->lower_bound <= r0.plan->cost);
   CHECK(rg.status == schedule::Status::Feasible);
-  CHECK_FALSE(rg.plan->optimal);
+  CHECK_FALSE(rg.plan->optimal());
   CHECK(rg.plan->lower_bound <= rg.plan->cost);
   CHECK(rg.plan->stats["nodes"] == 11);  // the dive: root and one node per task
 

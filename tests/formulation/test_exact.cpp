@@ -19,9 +19,14 @@ using schedule::Status;
 
 namespace {
 
-schedule::SolveOptions with(std::vector<std::pair<std::string, std::string>> extra) {
+// The options as text, read by exact's declarations (milp's are a subset).
+schedule::SolveOptions with(const std::vector<std::pair<std::string, std::string>>& extra) {
   schedule::SolveOptions o;
-  o.extra = std::move(extra);
+  const auto specs = ExactPlanner().specs().options;
+  for (const auto& [k, v] : extra) {
+    INFO(k << " = " << v);
+    REQUIRE(schedule::set_from_text(o.values, specs, k, v) == "");
+  }
   return o;
 }
 
@@ -104,7 +109,12 @@ TEST_CASE("exact refines its plan when asked") {
   CHECK(w.plan->cost < plain.plan->cost);
   CHECK(w.plan->lower_bound <= w.plan->cost);
   CHECK(schedule::verify(in.problem, *w.plan).empty());
-  auto bad = planner.solve(in.problem, with({{"refine", "snopt"}}), {});
+  // A word outside the declared ones: refused where it is read, and by the
+  // planner when set directly.
+  schedule::SolveOptions snopt;
+  CHECK_FALSE(schedule::set_from_text(snopt.values, planner.specs().options, "refine", "snopt").empty());
+  snopt.values.set("refine", std::string("snopt"));
+  auto bad = planner.solve(in.problem, snopt, {});
   CHECK(bad.status == Status::Error);
 }
 

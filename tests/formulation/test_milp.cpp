@@ -48,7 +48,7 @@ void check_against_enumerate(const schedule::Problem& p, const std::string& what
   REQUIRE(full.plan);
   CHECK(full.plan->cost == Approx(opt).epsilon(1e-6));
   CHECK(full.plan->lower_bound == Approx(opt).epsilon(1e-6));
-  CHECK(full.plan->optimal);
+  CHECK(full.plan->optimal());
   CHECK(full.plan->method == "milp");
   CHECK(full.plan->stats.value("proved_by", "") == "milp");
   const auto errs = schedule::verify(p, *full.plan);
@@ -196,7 +196,7 @@ TEST_CASE("milp stops at the time limit with the incumbent and a proven bound") 
   CHECK(r.plan->stats["gap"].get<double>() >= 0);
   CHECK(schedule::verify(in.problem, *r.plan).empty());
   if (r.status == Status::TimeLimit) {
-    CHECK_FALSE(r.plan->optimal);
+    CHECK_FALSE(r.plan->optimal());
     CHECK(r.plan->stats.value("proved_by", "") == "none");
   }
 }

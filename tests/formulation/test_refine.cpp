@@ -293,30 +293,42 @@ TEST_CASE("refine: a near-zero energy weight flies the critical legs at max spee
   }
 }
 
-TEST_CASE("refine: the options from SolveOptions::extra") {
+TEST_CASE("refine: the options from SolveOptions::values") {
   schedule::SolveOptions o;
+  const auto specs = formulation::refine_option_specs();
+  // The options as text, read by their declarations (as from a command line).
+  auto set = [&](std::vector<std::pair<std::string, std::string>> kv) {
+    o.values = {};
+    std::string err;
+    for (const auto& [k, v] : kv) err += schedule::set_from_text(o.values, specs, k, v);
+    return err;
+  };
   CHECK_FALSE(formulation::refine_request(o).options);
-  o.extra = {{"refine", "nlopt"}};
+  set({{"refine", "nlopt"}});
   auto r = formulation::refine_request(o);
   REQUIRE(r.options);
   CHECK(r.options->backend == "nlopt");
   CHECK_FALSE(r.options->energy_weight);
-  o.extra = {{"energy_weight", "0.5"}};
+  set({{"energy_weight", "0.5"}});
   r = formulation::refine_request(o);
   REQUIRE(r.options);
   CHECK(r.options->backend == "ipopt");
   CHECK(*r.options->energy_weight == 0.5);
-  o.extra = {{"refine", "none"}};
+  set({{"refine", "none"}});
   CHECK_FALSE(formulation::refine_request(o).options);
   CHECK(formulation::refine_request(o).error.empty());
-  o.extra = {{"refine", "none"}, {"energy_weight", "1"}};
+  set({{"refine", "none"}, {"energy_weight", "1"}});
   CHECK_FALSE(formulation::refine_request(o).error.empty());
-  o.extra = {{"refine", "snopt"}};
+  // Words outside the declared ones are refused where they are read, and by
+  // refine_request when set directly.
+  CHECK_FALSE(set({{"refine", "snopt"}}).empty());
+  o.values.set("refine", std::string("snopt"));
   CHECK_FALSE(formulation::refine_request(o).error.empty());
-  o.extra = {{"energy_weight", "-1"}};
+  CHECK_FALSE(set({{"energy_weight", "-1"}}).empty());
+  o.values.set("energy_weight", -1.0);
   CHECK_FALSE(formulation::refine_request(o).error.empty());
-  o.extra = {{"energy_weight", "lots"}};
-  CHECK_FALSE(formulation::refine_request(o).error.empty());
+  CHECK_FALSE(set({{"energy_weight", "lots"}}).empty());
+  CHECK_FALSE(set({{"energy_weight", "nan"}}).empty());
 }
 
 TEST_CASE("refine: the same input gives the same plan, bit for bit") {

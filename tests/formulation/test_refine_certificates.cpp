@@ -19,9 +19,14 @@ using schedule::Status;
 
 namespace {
 
-schedule::SolveOptions with(std::vector<std::pair<std::string, std::string>> extra) {
+// The options as text, read by exact's declarations (milp's are a subset).
+schedule::SolveOptions with(const std::vector<std::pair<std::string, std::string>>& extra) {
   schedule::SolveOptions o;
-  o.extra = std::move(extra);
+  const auto specs = formulation::ExactPlanner().specs().options;
+  for (const auto& [k, v] : extra) {
+    INFO(k << " = " << v);
+    REQUIRE(schedule::set_from_text(o.values, specs, k, v) == "");
+  }
   return o;
 }
 
@@ -166,9 +171,9 @@ void check_certificate(const testing::Instance& in, const schedule::SolveResult&
   // No bound above the optimum of the relaxation every refined plan lives in.
   CHECK(plan.lower_bound <= fast_optimum * (1 + 1e-9));
   // optimal only when the bound meets the cost, and then the status says so.
-  CHECK(plan.optimal == (plan.status == Status::Optimal));
-  if (plan.optimal) CHECK(plan.lower_bound >= plan.cost - tol);
-  if (plan.lower_bound < plan.cost - 1e-6 * plan.cost) CHECK_FALSE(plan.optimal);
+  CHECK(plan.optimal() == (plan.status == Status::Optimal));
+  if (plan.optimal()) CHECK(plan.lower_bound >= plan.cost - tol);
+  if (plan.lower_bound < plan.cost - 1e-6 * plan.cost) CHECK_FALSE(plan.optimal());
   CHECK(r.lower_bound == plan.lower_bound);
   // The stages apart: the assignment's nominal certificate, the refinement's.
   const auto& st = plan.stats;
@@ -213,7 +218,7 @@ TEST_CASE("after --refine, forest fire's certificate is the max-speed bound, not
       if (!*weight) {
         // Minimizing energy flies slower than max speed: no proof.
         CHECK(plan.lower_bound < plan.cost * 0.99);
-        CHECK_FALSE(plan.optimal);
+        CHECK_FALSE(plan.optimal());
         CHECK(plan.status == Status::Feasible);
         CHECK(plan.stats["proved_by"] == "none");
         CHECK(plan.stats["gap"].get<double>() > 0.01);
@@ -221,7 +226,7 @@ TEST_CASE("after --refine, forest fire's certificate is the max-speed bound, not
         // A second is worth 1000 J: every leg at max speed, the same
         // assignment as the max-speed optimum, so the bound proves the plan.
         CHECK(plan.cost == Approx(fast).epsilon(1e-7));
-        CHECK(plan.optimal);
+        CHECK(plan.optimal());
         CHECK(plan.stats["proved_by"] == "max_speed_search");
       }
       // The refinement's own optimum is certified global for the assignment.
@@ -273,8 +278,8 @@ TEST_CASE("after --refine, bounds and optimal are true on small instances (exact
         check_certificate(*in, r, fast);
         // The search proves the max-speed optimum on instances this small.
         CHECK(r.plan->lower_bound == Approx(fast).epsilon(1e-9));
-        CHECK(r.plan->optimal == (r.plan->cost <= fast * (1 + 1e-9)));
-        (r.plan->optimal ? proved : open) += 1;
+        CHECK(r.plan->optimal() == (r.plan->cost <= fast * (1 + 1e-9)));
+        (r.plan->optimal() ? proved : open) += 1;
       }
     }
   }
@@ -289,7 +294,7 @@ TEST_CASE("with no vehicle able to fly faster, the nominal proof still stands af
   auto r = formulation::ExactPlanner().solve(in.problem, with({{"refine", "ipopt"}}), {});
   check_certificate(in, r, max_speed_optimum(in));
   CHECK(r.plan->stats["lower_bound_by"] == "nominal");
-  CHECK(r.plan->optimal);
+  CHECK(r.plan->optimal());
   CHECK(r.plan->stats["proved_by"] == "bnb");
 }
 

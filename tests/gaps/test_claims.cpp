@@ -195,9 +195,12 @@ std::unique_ptr<Owned> bind_json(const std::string& text) {
 double tol(double x) { return 1e-6 * std::max(1.0, std::abs(x)); }
 
 // The methods that must prove the optimum on these instances when run
-// without limits, and say `infeasible` exactly when enumerate does.
-bool exact_method(const std::string& m, mission::DotSemantics dot) {
-  return m == "bnb" || m == "exact" || (m == "milp" && dot == mission::DotSemantics::Completion);
+// without limits, and say `infeasible` exactly when enumerate does (their
+// declared specs).
+bool exact_method(const std::string& m, mission::DotSemantics dot) { return app::find_planner(m)->exact(dot); }
+bool proves_infeasible(const std::string& m, mission::DotSemantics dot) {
+  const schedule::PlannerSpecs* s = app::find_planner(m);
+  return s->proves_infeasible && (dot == mission::DotSemantics::Completion || s->dot_assignment);
 }
 
 void check_case(const char* travel) {
@@ -242,7 +245,8 @@ void check_case(const char* travel) {
   runs.push_back({"milp", {{"refine", "nlopt"}}});
   for (const Run& run : runs) {
     schedule::SolveOptions so;
-    so.extra = run.extra;
+    for (const auto& [k, v] : run.extra)
+      RC_ASSERT(schedule::set_from_text(so.values, app::find_planner(run.method)->options, k, v).empty());
     const bool refining = !run.extra.empty();
     schedule::SolveResult r;
     try {
@@ -254,7 +258,7 @@ void check_case(const char* travel) {
              << (r.plan ? fmt::format(" cost {} lb {}", r.plan->cost, r.plan->lower_bound) : "") << "\n";
     if (!feasible) {
       RC_ASSERT(!r.plan);
-      if (exact_method(run.method, p.dot) || run.method == "greedy") RC_ASSERT(r.status == Status::Infeasible);
+      if (proves_infeasible(run.method, p.dot)) RC_ASSERT(r.status == Status::Infeasible);
       continue;
     }
     RC_ASSERT(r.status != Status::Infeasible);
@@ -269,14 +273,14 @@ void check_case(const char* travel) {
     const schedule::Plan& plan = *r.plan;
     RC_ASSERT(schedule::verify(p, plan).empty());
     RC_ASSERT(plan.status == r.status);
-    RC_ASSERT(plan.optimal == (plan.status == Status::Optimal));
+    RC_ASSERT(plan.optimal() == (plan.status == Status::Optimal));
     const double ref = refining ? *opt_max : opt;
     RC_ASSERT(plan.cost >= ref - tol(ref));
     if (std::isfinite(plan.lower_bound)) {
       RC_ASSERT(plan.lower_bound <= plan.cost + tol(plan.cost));
       RC_ASSERT(plan.lower_bound <= ref + tol(ref));
     }
-    if (plan.optimal) RC_ASSERT(std::abs(plan.cost - ref) <= tol(ref));
+    if (plan.optimal()) RC_ASSERT(std::abs(plan.cost - ref) <= tol(ref));
     if (exact_method(run.method, p.dot) && !refining) {
       RC_ASSERT(plan.status == Status::Optimal);
       RC_ASSERT(std::abs(plan.cost - opt) <= tol(opt));

@@ -15,9 +15,13 @@ using namespace spaplan;
 
 namespace {
 
-// The methods that must prove optimality on these small instances. Any
-// other registered method is treated as a heuristic.
-bool is_exact(const std::string& m) { return m == "enumerate" || m == "bnb" || m == "milp" || m == "exact"; }
+// The methods that must prove optimality on these small instances: those
+// whose specs say they are exact under the instance's `.`. Any other
+// registered method is treated as a heuristic.
+bool is_exact(const std::string& m, mission::DotSemantics dot) {
+  const schedule::PlannerSpecs* s = app::find_planner(m);
+  return s && s->exact(dot);
+}
 
 std::vector<std::string> instance_files() {
   namespace fs = std::filesystem;
@@ -49,7 +53,9 @@ TEST_CASE("optimality gaps on scenarios/generated") {
 
   for (const auto& f : files) {
     bench::BenchSummary sum;
-    const auto rows = bench::run_instance(bench::make_instance(app::load_scenario(f)), o, sum);
+    mission::Scenario scenario = app::load_scenario(f);
+    const mission::DotSemantics dot = scenario.dot;
+    const auto rows = bench::run_instance(bench::make_instance(std::move(scenario)), o, sum);
     INFO(f);
     CHECK(sum.verify_failures == 0);
     CHECK(sum.bound_conflicts == 0);
@@ -68,7 +74,7 @@ TEST_CASE("optimality gaps on scenarios/generated") {
       if (!r.cost) continue;  // (the status and message say why)
       CHECK(*r.cost >= opt - 1e-6);
       if (r.lower_bound) CHECK(*r.lower_bound <= opt + 1e-6);
-      if (is_exact(r.method)) {
+      if (is_exact(r.method, dot)) {
         CHECK(r.status == "optimal");
         CHECK(r.gap.value_or(1) == Approx(0).margin(1e-9));
         CHECK(*r.cost == Approx(opt).epsilon(1e-9));

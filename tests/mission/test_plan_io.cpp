@@ -54,7 +54,6 @@ Plan sample() {
   p.method = "milp";
   p.cost = 0.1 + 0.2;
   p.lower_bound = 1.0 / 3.0;
-  p.optimal = false;
   p.status = Status::TimeLimit;
   VehiclePlan v;
   v.id = "v1";
@@ -92,7 +91,7 @@ void check_equal(const Plan& a, const Plan& b) {
   CHECK(a.method == b.method);
   CHECK(a.cost == b.cost);
   CHECK(a.lower_bound == b.lower_bound);
-  CHECK(a.optimal == b.optimal);
+  CHECK(a.optimal() == b.optimal());
   CHECK(a.status == b.status);
   CHECK(a.stats == b.stats);
   REQUIRE(a.vehicles.size() == b.vehicles.size());
@@ -152,7 +151,7 @@ TEST_CASE("plan: reading the documented example", "[plan]") {
   CHECK(p.method == "enumerate");
   CHECK(p.cost == 1537.1);
   CHECK(p.lower_bound == 1537.1);
-  CHECK(p.optimal);
+  CHECK(p.optimal());
   CHECK(p.status == Status::Optimal);
   REQUIRE(p.vehicles.size() == 2);
   const VehiclePlan& v = p.vehicles[0];
@@ -189,16 +188,16 @@ TEST_CASE("plan: defaults of the optional members", "[plan]") {
   CHECK(p.dot == DotSemantics::Completion);
   CHECK(p.method.empty());
   CHECK(p.lower_bound == 0);
-  CHECK_FALSE(p.optimal);
+  CHECK_FALSE(p.optimal());
   CHECK(p.status == Status::Feasible);
   CHECK(p.stats == json::object());
   j["optimal"] = true;
   CHECK(plan_from_json(j).status == Status::Optimal);
   j.erase("optimal");
   j["status"] = "optimal";
-  CHECK(plan_from_json(j).optimal);
+  CHECK(plan_from_json(j).optimal());
   j["status"] = "infeasible";
-  CHECK_FALSE(plan_from_json(j).optimal);
+  CHECK_FALSE(plan_from_json(j).optimal());
   j["cost"] = nullptr;  // no solution
   CHECK(plan_from_json(j).cost == std::numeric_limits<double>::infinity());
   j["vehicles"] = {{{"id", "v1"}, {"completion", 0}, {"schedule", {{{"task", "A"}, {"vehicle", "v1"}, {"start", 1}, {"end", 2}, {"arrive", 0.5}}}}}};
@@ -370,4 +369,18 @@ TEST_CASE("plan: status names", "[plan]") {
   }
   CHECK_FALSE(status_from_string("Optimal").has_value());
   CHECK_FALSE(status_from_string("").has_value());
+}
+
+TEST_CASE("plan: optimal and status say one thing", "[plan]") {
+  json j = {{"scenario", "s"},   {"spec", "A"},          {"objective", "minmax"},
+            {"cost", 3},         {"optimal", true},      {"status", "optimal"},
+            {"vehicles", json::array()}};
+  CHECK(plan_from_json(j).optimal());
+  j["status"] = "feasible";
+  CHECK(read_error(j) ==
+        "optimal: true disagrees with status \"feasible\" (optimal is true exactly when the status is \"optimal\")");
+  j["optimal"] = false;
+  CHECK_FALSE(plan_from_json(j).optimal());
+  j["status"] = "optimal";
+  CHECK(read_error(j).rfind("optimal: false disagrees with status \"optimal\"", 0) == 0);
 }

@@ -53,7 +53,7 @@ void check_all(const schedule::Termination& stop, Status expected) {
     }
     if (r.plan) {
       CHECK(r.plan->status == r.status);
-      CHECK_FALSE(r.plan->optimal);
+      CHECK_FALSE(r.plan->optimal());
       CHECK(schedule::verify(f.p, *r.plan).empty());
     } else {
       CHECK_FALSE(r.message.empty());  // says why there is no plan
@@ -95,7 +95,7 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
       auto planner = app::make_planner(name);
       REQUIRE(planner);
       schedule::SolveOptions o;
-      if (refine) o.extra.emplace_back("refine", "ipopt");
+      if (refine) o.values.set("refine", std::string("ipopt"));
       schedule::SolveResult r;
       REQUIRE_NOTHROW(r = planner->solve(p, o, stop));
       INFO(family << ", " << name << (refine ? " --refine ipopt" : "") << ": status "
@@ -117,7 +117,7 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
       }
       if (r.plan) {
         CHECK(r.plan->status == r.status);
-        CHECK_FALSE(r.plan->optimal);
+        CHECK_FALSE(r.plan->optimal());
         CHECK(r.plan->lower_bound <= r.plan->cost + 1e-6);
         CHECK(schedule::verify(p, *r.plan).empty());
       } else {
