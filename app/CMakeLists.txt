@@ -1,7 +1,7 @@
-# app: the thin `spaplan` command line. Each subcommand lives in its own file.
+# app: the thin `spaplan` command line (argument parsing and printing; what
+# a command does around a planner is in pipeline/). One file per subcommand.
 add_library(spaplan_app_lib STATIC
   common.cpp
-  planners.cpp
   cmd_parse.cpp
   cmd_solve.cpp
   cmd_verify.cpp
@@ -14,7 +14,7 @@ add_library(spaplan_app_lib STATIC
   cmd_options.cpp
 )
 target_include_directories(spaplan_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spaplan_app_lib PUBLIC spaplan::schedule spaplan::interop spaplan::bnb spaplan::formulation spaplan::render spaplan::flight spaplan::replan spaplan::service CLI11::CLI11 fmt::fmt PRIVATE spaplan::bench spaplan_warnings)
+target_link_libraries(spaplan_app_lib PUBLIC spaplan::pipeline spaplan::schedule spaplan::interop spaplan::bnb spaplan::formulation spaplan::render spaplan::flight spaplan::replan spaplan::service CLI11::CLI11 fmt::fmt PRIVATE spaplan::bench spaplan_warnings)
 
 add_executable(spaplan main.cpp)
 target_link_libraries(spaplan PRIVATE spaplan_app_lib spaplan_warnings)

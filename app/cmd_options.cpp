@@ -13,10 +13,10 @@ namespace {
 
 int run_options(bool markdown) {
   if (markdown) {
-    std::cout << planners_markdown() << "\n" << options_markdown();
+    std::cout << pipeline::planners_markdown() << "\n" << pipeline::options_markdown();
     return kOk;
   }
-  for (const auto& s : planner_specs()) {
+  for (const auto& s : pipeline::planner_specs()) {
     std::vector<std::string> can;
     if (s.exact_completion && s.exact_assignment) can.push_back("exact");
     else if (s.exact_completion) can.push_back("exact (completion)");
@@ -27,7 +27,7 @@ int run_options(bool markdown) {
     std::cout << fmt::format("{:<10} {}\n{:<10} [{}]\n", s.name, s.summary, "", fmt::join(can, ", "));
   }
   std::cout << "\n";
-  for (const auto& r : planner_options())
+  for (const auto& r : pipeline::planner_options())
     std::cout << fmt::format("{:<14} {:<16} {:<8} default {:<8} ({}) {}\n", r.spec.name,
                              r.spec.flag.empty() ? "(API only)" : r.spec.flag, schedule::to_string(r.spec.type),
                              r.spec.default_text, fmt::join(r.methods, ", "), r.spec.help);

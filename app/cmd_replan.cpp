@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include "common.hpp"
-#include "spaplan/render/render.hpp"
 #include "spaplan/replan/replan.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -18,27 +17,13 @@ struct ReplanArgs {
   std::string plan;
   std::string states;
   double at = 0;
-  std::string method = "bnb";
-  std::string objective;
-  std::string dot;
-  std::string output;
-  std::string travel;
-  std::string svg;
-  std::string gantt;
-  std::string loiter = "hexagon";
-  bool json = false;
-  bool quiet = false;
-  bool deterministic = false;
-  bool verbose = false;
-  long long node_limit = -1;
-  double time_limit = -1;
-  double memory_limit_mb = -1;
-  UxasChoice uxas;
+  PlanFlags f;
 };
 
 int run_replan(const ReplanArgs& a) {
-  mission::Scenario s = load_scenario(a.scenario, nullptr, a.uxas);
-  set_travel(s, a.travel);
+  const PlanFlags& f = a.f;
+  mission::Scenario s = load_scenario(a.scenario, nullptr, f.uxas);
+  set_travel(s, f.travel);
   mission::Mission m(std::move(s));
   schedule::Plan old = schedule::read_plan_file(a.plan);
   replan::Request rq;
@@ -46,24 +31,13 @@ int run_replan(const ReplanArgs& a) {
   rq.plan_source = a.plan;
   if (!a.states.empty()) rq.states = replan::read_states_file(a.states);
   // The mission being flown: by default the old plan's cost and `.`.
-  const auto cost = objective_or(a.objective, old.objective);
-  const auto dot = dot_or(a.dot, old.dot);
-  schedule::Problem p = schedule::bind(m, cost, dot);
-  auto planner = make_planner(a.method);
-  if (!planner) throw mission::InputError("--method", fmt::format("unknown method \"{}\"", a.method));
+  schedule::Problem p = schedule::bind(m, objective_or(f.objective, old.objective), dot_or(f.dot, old.dot));
+  auto planner = make_planner(f.method);
+  if (!planner) throw mission::InputError("--method", fmt::format("unknown method \"{}\"", f.method));
 
-  schedule::Termination stop = schedule::Termination::flag(&interrupted());
-  if (a.time_limit >= 0) stop = stop | schedule::Termination::time_limit(a.time_limit);
-  if (a.node_limit >= 0) stop = stop | schedule::Termination::node_limit(a.node_limit);
-  if (a.memory_limit_mb > 0)
-    stop = stop | schedule::Termination::memory_limit(static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024));
-  schedule::SolveOptions opts;
-  opts.loiter = loiter_of(a.loiter);
-  opts.verbose = a.verbose;
-  if (a.verbose) opts.log = [](const std::string& line) { std::cerr << line << "\n"; };
-
+  const schedule::Termination stop = pipeline::termination(f.limits, &interrupted());
   install_sigint_handler();
-  replan::Outcome r = replan::replan(p, old, rq, *planner, opts, stop);
+  replan::Outcome r = replan::replan(p, old, rq, *planner, solve_options(f), stop);
   for (const std::string& n : r.notes) std::cerr << "note: " << n << "\n";
   if (!r.plan) {
     if (r.internal) {
@@ -73,28 +47,15 @@ int run_replan(const ReplanArgs& a) {
     schedule::SolveResult none;
     none.status = r.status;
     none.message = r.message;
-    return report_no_plan(p, a.method, none, a.output, std::cerr);
+    return report_no_plan(p, f.method, none, f.output, std::cerr);
   }
   schedule::Plan& plan = *r.plan;
-  if (!r.unchanged) {
-    plan.stats["seconds"] = stop.elapsed();
-    if (a.deterministic) drop_wall_clock(plan.stats, a.method);
-  }
+  if (!r.unchanged) pipeline::finish_stats(plan, stop, f.deterministic);
   // The whole plan, past and future, is checked before it is written.
   auto errs = schedule::verify(p, plan);
-  if (!errs.empty()) {
-    std::cerr << fmt::format("internal error: the replanned plan fails verification ({} violations):\n", errs.size());
-    for (const auto& e : errs) std::cerr << "  " << e << "\n";
-    return kInternal;
-  }
-  std::string text = schedule::write_plan_json(plan);
-  if (!a.output.empty()) write_file_atomic(a.output, text);
-  if (!a.svg.empty()) write_file_atomic(a.svg, render::render_svg_map(p, plan));
-  if (!a.gantt.empty()) write_file_atomic(a.gantt, render::render_gantt(p, plan));
-  if (a.json)
-    std::cout << text;
-  else if (!a.quiet)
-    print_summary(plan, std::cout, a.at);
+  if (!errs.empty()) return pipeline::report_violations("the replanned plan", errs, std::cerr);
+  const std::string text = pipeline::write_outputs(p, plan, {f.output, "", f.svg, f.gantt});
+  print_plan(f, plan, text, a.at);
   if (!r.message.empty()) std::cerr << "note: " << r.message << "\n";
   return plan.status == schedule::Status::Interrupted ? kInterrupted : kOk;
 }
@@ -133,31 +94,18 @@ void add_replan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--state", a->states,
                   "Reported vehicle states (JSON, docs/formats.md \"Replanning\"): position, ready time, heading, "
                   "or lost");
-  cmd->add_option("--method", a->method, "Planner for the rest")
-      ->check(CLI::IsMember(planner_names()))
-      ->capture_default_str();
-  cmd->add_option("--objective", a->objective, "Cost (default: the plan's)")
-      ->check(CLI::IsMember({"cumulative", "minmax"}));
-  cmd->add_option("--dot", a->dot, "Meaning of `.` (default: the plan's)")
-      ->check(CLI::IsMember({"completion", "assignment"}));
-  cmd->add_option("-o,--output", a->output, "Write the new plan (JSON) here");
-  cmd->add_option("--travel", a->travel, "Travel between tasks, as for solve (default: the scenario's)")
-      ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
-  cmd->add_option("--svg", a->svg, "Write a map of the whole new plan (SVG) here");
-  cmd->add_option("--gantt", a->gantt, "Write a timeline of the whole new plan (SVG) here");
-  cmd->add_flag("--json", a->json, "Print the plan as JSON instead of a summary");
-  cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
-  cmd->add_flag("--deterministic", a->deterministic, "Leave wall-clock figures out of stats (bit-for-bit output)");
-  cmd->add_flag("--verbose", a->verbose, "Show solver logs on stderr");
-  cmd->add_option("--node-limit", a->node_limit, "Stop the search after N nodes (0: first incumbent)")
-      ->check(nonnegative("nodes"));
-  cmd->add_option("--time-limit", a->time_limit, "Stop after S seconds with the best plan so far")
-      ->check(nonnegative("seconds"));
-  cmd->add_option("--memory-limit", a->memory_limit_mb, "Search memory ceiling in MiB")->check(nonnegative("MiB"));
-  cmd->add_option("--loiter", a->loiter, "Loiter pattern drawn in waypoints")
-      ->check(CLI::IsMember({"hexagon", "circle"}))
-      ->capture_default_str();
-  add_uxas_options(*cmd, a->uxas);
+  PlanFlagTexts t;
+  t.method = "Planner for the rest";
+  t.objective = "Cost (default: the plan's)";
+  t.dot = "Meaning of `.` (default: the plan's)";
+  t.output = "Write the new plan (JSON) here";
+  t.travel = "Travel between tasks, as for solve (default: the scenario's)";
+  t.svg = "Write a map of the whole new plan (SVG) here";
+  t.gantt = "Write a timeline of the whole new plan (SVG) here";
+  t.nodes = nonnegative("nodes");
+  t.seconds = nonnegative("seconds");
+  t.mib = nonnegative("MiB");
+  add_plan_flags(*cmd, a->f, t);
   cmd->callback([&run, a] { run = [a] { return run_replan(*a); }; });
 }
 

@@ -12,20 +12,13 @@ namespace spaplan::app {
 
 namespace {
 
+// The flags are read straight into the service's options; the rest here.
 struct ServeArgs {
-  std::string host = "localhost";
-  int port = 5555;
+  service::Options o;
   std::string messages;
   std::string method = "bnb";
   std::string objective;
-  std::string travel;
-  std::string work_dir;
-  std::string uxas_cfg;
   std::string holds = "ms";
-  double time_limit = 10;
-  long long node_limit = -1;
-  double retry_max = 8;
-  int max_connections = -1;
 };
 
 // CLI11's PositiveNumber lets NaN through (see cmd_solve.cpp).
@@ -41,16 +34,7 @@ CLI::Validator positive_seconds() {
 }
 
 int run_serve(const ServeArgs& a) {
-  service::Options o;
-  o.host = a.host;
-  o.port = a.port;
-  o.time_limit = a.time_limit;
-  o.node_limit = a.node_limit;
-  o.retry_max = a.retry_max;
-  o.max_connections = a.max_connections;
-  o.travel = a.travel;
-  o.work_dir = a.work_dir;
-  o.import.uxas_cfg = a.uxas_cfg;
+  service::Options o = a.o;
   o.loiter_seconds = a.holds == "seconds";
   o.objective = mission::cost_kind_from_string(a.objective);
   const std::string method = a.method;
@@ -81,34 +65,34 @@ void add_serve_command(CLI::App& app, Runner& run) {
       "vehicles replans the rest of the plan. Bad frames are logged and skipped; a lost connection is retried. "
       "Each request's messages and answer are kept in --work-dir/request-N (docs/formats.md, \"LMCP on the wire\").");
   auto a = std::make_shared<ServeArgs>();
-  cmd->add_option("--host", a->host, "LMCP server to connect to")->capture_default_str();
-  cmd->add_option("--port", a->port, "Its TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
+  cmd->add_option("--host", a->o.host, "LMCP server to connect to")->capture_default_str();
+  cmd->add_option("--port", a->o.port, "Its TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
   cmd->add_option("--messages", a->messages,
                   "Folder of LMCP XML messages (e.g. a UxAS MessagesToSend) to start from, as if received");
-  cmd->add_option("--uxas-cfg", a->uxas_cfg,
+  cmd->add_option("--uxas-cfg", a->o.import.uxas_cfg,
                   "UxAS configuration (its CostFunction and NumberNodesMaximum), or none (default: the one "
                   "import-uxas finds for --messages)");
   cmd->add_option("--method", a->method, "Planner")->check(CLI::IsMember(planner_names()))->capture_default_str();
   cmd->add_option("--objective", a->objective, "Cost (default: the imported scenario's)")
       ->check(CLI::IsMember({"cumulative", "minmax"}));
-  cmd->add_option("--travel", a->travel, "Travel between tasks, as for solve")
+  cmd->add_option("--travel", a->o.travel, "Travel between tasks, as for solve")
       ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
-  cmd->add_option("--time-limit", a->time_limit, "Planning time per request (and per replan), seconds")
+  cmd->add_option("--time-limit", a->o.time_limit, "Planning time per request (and per replan), seconds")
       ->check(positive_seconds())
       ->capture_default_str();
-  cmd->add_option("--node-limit", a->node_limit, "Also stop each search after N nodes (repeatable answers)")
+  cmd->add_option("--node-limit", a->o.node_limit, "Also stop each search after N nodes (repeatable answers)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--holds", a->holds,
                   "Unit of LoiterAction Durations sent: ms (CMASI, as UxAS) or seconds (what AMASE's LoiterControl "
                   "counts; use it when AMASE flies the plans)")
       ->check(CLI::IsMember({"ms", "seconds"}))
       ->capture_default_str();
-  cmd->add_option("--work-dir", a->work_dir, "Where each request's messages, plan and response are kept "
+  cmd->add_option("--work-dir", a->o.work_dir, "Where each request's messages, plan and response are kept "
                                              "(default: a spaplan-serve folder in the temporary directory)");
-  cmd->add_option("--retry-max", a->retry_max, "Longest wait between reconnection attempts, seconds")
+  cmd->add_option("--retry-max", a->o.retry_max, "Longest wait between reconnection attempts, seconds")
       ->check(positive_seconds())
       ->capture_default_str();
-  cmd->add_option("--max-connections", a->max_connections, "Stop after this many connections have ended")
+  cmd->add_option("--max-connections", a->o.max_connections, "Stop after this many connections have ended")
       ->check(CLI::PositiveNumber);
   cmd->callback([&run, a] { run = [a] { return run_serve(*a); }; });
 }

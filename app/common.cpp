@@ -2,38 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <limits>
-#include <random>
-
-#include <unistd.h>
-
-#include "spaplan/interop/uxas.hpp"
 
 namespace spaplan::app {
-
-void set_travel(mission::Scenario& s, const std::string& travel) {
-  if (auto t = mission::travel_from_string(travel)) s.travel = *t;
-}
-
-mission::CostKind objective_or(const std::string& word, mission::CostKind fallback) {
-  return mission::cost_kind_from_string(word).value_or(fallback);
-}
-
-mission::DotSemantics dot_or(const std::string& word, mission::DotSemantics fallback) {
-  return mission::dot_from_string(word).value_or(fallback);
-}
-
-schedule::LoiterPattern loiter_of(const std::string& word) {
-  return word == "circle" ? schedule::LoiterPattern::Circle : schedule::LoiterPattern::Hexagon;
-}
 
 void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<double> replanned_at) {
   os << fmt::format("scenario {}  {}method {}  objective {}  status {}\n", plan.scenario,
@@ -64,57 +37,44 @@ void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<d
   }
 }
 
-int report_no_plan(const schedule::Problem& p, const std::string& method, const schedule::SolveResult& r,
-                   const std::string& output, std::ostream& err) {
-  using schedule::Status;
-  const Status st = r.status;
-  if (st == Status::Infeasible) {
-    err << "infeasible: " << r.message << "\n";
-  } else if (st == Status::Error) {
-    err << "error: " << (r.message.empty() ? "no plan found" : r.message) << "\n";
-  } else {
-    err << fmt::format("no plan found (status {}): {}\n", schedule::to_string(st),
-                       r.message.empty() ? "the solve stopped before it found one; nothing was proven" : r.message);
-  }
-  // Exit 5 only: a script must not read an earlier run's plan as this
-  // run's. Bad input and a proven infeasibility leave an existing file as
-  // it was ("nothing lost", docs/reliability.md).
-  if (!output.empty() && st != Status::Error && st != Status::Infeasible && st != Status::Interrupted) {
-    schedule::Plan rec;
-    rec.scenario = p.m().scenario().name;
-    rec.spec = p.m().scenario().spec;
-    rec.objective = p.cost;
-    rec.dot = p.dot;
-    rec.method = method;
-    rec.cost = std::numeric_limits<double>::infinity();
-    rec.lower_bound = -std::numeric_limits<double>::infinity();  // none claimed
-    rec.status = st;
-    rec.stats = {{"plan_found", false}, {"message", r.message}};
-    write_file_atomic(output, schedule::write_plan_json(rec));
-  }
-  if (st == Status::Infeasible) return kInfeasible;
-  if (st == Status::Interrupted) return kInterrupted;
-  if (st == Status::Error) return kBadInput;
-  return kNoPlan;
+void add_plan_flags(CLI::App& cmd, PlanFlags& f, const PlanFlagTexts& t) {
+  cmd.add_option("--method", f.method, t.method)->check(CLI::IsMember(planner_names()))->capture_default_str();
+  cmd.add_option("--objective", f.objective, t.objective)->check(CLI::IsMember({"cumulative", "minmax"}));
+  cmd.add_option("--dot", f.dot, t.dot)->check(CLI::IsMember({"completion", "assignment"}));
+  cmd.add_option("-o,--output", f.output, t.output);
+  if (t.after_output) t.after_output(cmd);
+  cmd.add_option("--travel", f.travel, t.travel)->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
+  cmd.add_option("--svg", f.svg, t.svg);
+  cmd.add_option("--gantt", f.gantt, t.gantt);
+  cmd.add_flag("--json", f.json, "Print the plan as JSON instead of a summary");
+  cmd.add_flag("-q,--quiet", f.quiet, "Print nothing on success");
+  cmd.add_flag("--deterministic", f.deterministic, "Leave wall-clock figures out of stats (bit-for-bit output)");
+  cmd.add_flag("--verbose", f.verbose, "Show solver logs on stderr");
+  cmd.add_option("--node-limit", f.limits.node_limit, "Stop the search after N nodes (0: first incumbent)")
+      ->check(t.nodes);
+  cmd.add_option("--time-limit", f.limits.time_limit, "Stop after S seconds with the best plan so far")
+      ->check(t.seconds);
+  cmd.add_option("--memory-limit", f.limits.memory_limit_mb, "Search memory ceiling in MiB")->check(t.mib);
+  cmd.add_option("--loiter", f.loiter, "Loiter pattern drawn in waypoints")
+      ->check(CLI::IsMember({"hexagon", "circle"}))
+      ->capture_default_str();
+  add_uxas_options(cmd, f.uxas);
 }
 
-void drop_wall_clock(nlohmann::json& stats, const std::string& method) {
-  const schedule::PlannerSpecs* specs = find_planner(method);
-  schedule::drop_wall_clock(stats, specs ? specs->stats : std::vector<schedule::StatSpec>{});
+schedule::SolveOptions solve_options(const PlanFlags& f) {
+  schedule::SolveOptions o;
+  o.loiter = loiter_of(f.loiter);
+  o.verbose = f.verbose;
+  if (f.verbose) o.log = [](const std::string& line) { std::cerr << line << "\n"; };
+  return o;
 }
 
-mission::Scenario load_scenario(const std::string& path, std::string* spec_origin, const UxasChoice& uxas,
-                                std::optional<long long>* node_limit) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(path, ec)) return mission::read_scenario_file(path);
-  interop::ImportOptions o;
-  o.uxas_cfg = uxas.cfg;
-  o.request = uxas.request;
-  interop::ImportResult r = interop::import_uxas(path, o);
-  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
-  if (spec_origin && !r.request_file.empty()) *spec_origin = r.request_file + ": TaskRelationships";
-  if (node_limit) *node_limit = r.node_limit;
-  return std::move(r.scenario);
+void print_plan(const PlanFlags& f, const schedule::Plan& plan, const std::string& json,
+                std::optional<double> replanned_at) {
+  if (f.json)
+    std::cout << json;
+  else if (!f.quiet)
+    print_summary(plan, std::cout, replanned_at);
 }
 
 void add_uxas_options(CLI::App& cmd, UxasChoice& uxas) {
@@ -145,7 +105,7 @@ CLI::Validator validator_of(const schedule::OptionSpec& o) {
 }  // namespace
 
 void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionValues>& values) {
-  for (const RegisteredOption& r : planner_options()) {
+  for (const pipeline::RegisteredOption& r : pipeline::planner_options()) {
     const schedule::OptionSpec& o = r.spec;
     if (o.flag.empty()) continue;
     cmd.add_option_function<std::string>(
@@ -164,31 +124,6 @@ void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionVa
         ->type_name(o.type == schedule::OptionType::Double ? "FLOAT"
                     : o.type == schedule::OptionType::Int  ? "INT"
                                                            : "TEXT");
-  }
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) throw mission::InputError(path, "is a directory, expected a file name to write");
-  fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::path tmp = dir / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw mission::InputError(path, fmt::format("cannot write: {}", std::strerror(errno)));
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      throw mission::InputError(path, "write failed");
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw mission::InputError(path, fmt::format("cannot write: {}", ec.message()));
   }
 }
 

@@ -1,4 +1,5 @@
-// Shared plumbing of the CLI: exit codes, loading, atomic output.
+// Shared plumbing of the CLI: the flags solve and replan share, printing,
+// SIGINT. What a command does around a planner is in pipeline/.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,89 +12,83 @@
 #include <nlohmann/json.hpp>
 
 #include "spaplan/mission/mission.hpp"
+#include "spaplan/pipeline/pipeline.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/plan.hpp"
 #include "spaplan/schedule/planner.hpp"
 #include "spaplan/schedule/problem.hpp"
 
 namespace spaplan::app {
 
-// Documented in README.md ("Exit codes").
-// 3 means a proven infeasibility and nothing else; 5 a solve that stopped
-// (or ran out of a budget) before it found a plan, proving nothing.
-enum Exit : int {
-  kOk = 0,
-  kVerifyFailed = 1,
-  kBadInput = 2,
-  kInfeasible = 3,
-  kInternal = 4,
-  kNoPlan = 5,
-  kInterrupted = 130
-};
+// Documented in README.md ("Exit codes"); pipeline/ owns them.
+using pipeline::kBadInput;
+using pipeline::kInfeasible;
+using pipeline::kInternal;
+using pipeline::kInterrupted;
+using pipeline::kNoPlan;
+using pipeline::kOk;
+using pipeline::kVerifyFailed;
 
-// A solve that returned no plan: prints why on `err`, and when it merely
-// stopped (exit 5) writes a record of it to `output` when given (a plan
-// file with no vehicles, cost null, its status and the reason); returns the
-// exit code for its status.
-int report_no_plan(const schedule::Problem& p, const std::string& method, const schedule::SolveResult& r,
-                   const std::string& output, std::ostream& err);
+using pipeline::dot_or;
+using pipeline::load_scenario;
+using pipeline::loiter_of;
+using pipeline::make_planner;
+using pipeline::objective_or;
+using pipeline::planner_names;
+using pipeline::report_no_plan;
+using pipeline::set_travel;
+using pipeline::UxasChoice;
+using pipeline::write_file_atomic;
 
-// Reads a scenario: a JSON file, or a folder of UxAS messages (imported
-// with the default options; import warnings go to stderr, one line each).
-// For a folder, *spec_origin is set to where its spec came from
-// ("FILE: TaskRelationships"), to relocate spec errors there. Throws
-// mission::InputError.
-// `uxas`: the import's --uxas-cfg and --request (defaults: the cfg found
-// beside the folder, the request it sends last); *node_limit receives the
-// cfg's NumberNodesMaximum when there is one.
-struct UxasChoice {
-  std::string cfg;
-  std::string request;
-};
-mission::Scenario load_scenario(const std::string& path, std::string* spec_origin = nullptr, const UxasChoice& uxas = {},
-                                std::optional<long long>* node_limit = nullptr);
-// The options above on a subcommand.
+// --uxas-cfg and --request on a subcommand.
 void add_uxas_options(CLI::App& cmd, UxasChoice& uxas);
 
-// Writes via a temporary file in the same folder and a rename, so a killed
-// run never leaves a half-written file. Throws mission::InputError.
-void write_file_atomic(const std::string& path, const std::string& content);
+// The flags that solve and replan share, and their help texts (which say
+// what each default is for that command) and validators.
+struct PlanFlags {
+  std::string method = "bnb";
+  std::string objective;
+  std::string dot;
+  std::string output;
+  std::string travel;
+  std::string svg;
+  std::string gantt;
+  std::string loiter = "hexagon";
+  bool json = false;
+  bool quiet = false;
+  bool deterministic = false;
+  bool verbose = false;
+  pipeline::Limits limits;
+  UxasChoice uxas;
+};
+struct PlanFlagTexts {
+  std::string method;     // --method
+  std::string objective;  // --objective
+  std::string dot;        // --dot
+  std::string output;     // -o
+  std::string travel;     // --travel
+  std::string svg;        // --svg
+  std::string gantt;      // --gantt
+  CLI::Validator nodes, seconds, mib;
+  // Called after -o (solve's --lmcp goes there).
+  std::function<void(CLI::App&)> after_output;
+};
+void add_plan_flags(CLI::App& cmd, PlanFlags& f, const PlanFlagTexts& t);
+// The solve options of those flags (loiter, verbose log to stderr).
+schedule::SolveOptions solve_options(const PlanFlags& f);
+// The plan on stdout: JSON with --json, else the summary unless --quiet.
+void print_plan(const PlanFlags& f, const schedule::Plan& plan, const std::string& json,
+                std::optional<double> replanned_at = std::nullopt);
 
 // Set by SIGINT while a solve runs.
 std::atomic<bool>& interrupted();
 void install_sigint_handler();
 
-// `--travel euclid|visibility|dubins` over the scenario's model ("" keeps it).
-void set_travel(mission::Scenario& s, const std::string& travel);
-// `--objective`, `--dot` ("" keeps the fallback) and `--loiter`.
-mission::CostKind objective_or(const std::string& word, mission::CostKind fallback);
-mission::DotSemantics dot_or(const std::string& word, mission::DotSemantics fallback);
-schedule::LoiterPattern loiter_of(const std::string& word);
-
 // The plan as text, one line per objective; after a replan at `replanned_at`
 // each line says whether it is in the past or new.
 void print_summary(const schedule::Plan& plan, std::ostream& os, std::optional<double> replanned_at = std::nullopt);
 
-// `--deterministic`: the stats without wall-clock figures (those the
-// method's specs declare as seconds).
-void drop_wall_clock(nlohmann::json& stats, const std::string& method);
-
-// The planner registry (planners.cpp): each planner's declared specs, in
-// registry order; null / empty for an unknown method.
-const std::vector<schedule::PlannerSpecs>& planner_specs();
-const schedule::PlannerSpecs* find_planner(const std::string& method);
-std::unique_ptr<schedule::Planner> make_planner(const std::string& method);
-std::vector<std::string> planner_names();
-std::vector<std::string> refining_methods();
-// Every option a planner declares, once, with the methods that read it.
-struct RegisteredOption {
-  schedule::OptionSpec spec;
-  std::vector<std::string> methods;
-};
-std::vector<RegisteredOption> planner_options();
-const RegisteredOption* find_option(const std::vector<RegisteredOption>& all, const std::string& name);
-// The generated tables of docs/algorithms.md ("Planners and their options").
-std::string planners_markdown();
-std::string options_markdown();
 // The options that have a flag, on a subcommand, read into `values`.
 void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionValues>& values);
 

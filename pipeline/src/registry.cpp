@@ -1,17 +1,18 @@
 // The registry of planners: the one place that maps a --method name to a
 // planner, and where their declared capabilities and options are gathered
 // (docs/architecture.md, "Adding a planner").
+#include "spaplan/pipeline/registry.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
 
-#include "common.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 
-namespace spaplan::app {
+namespace spaplan::pipeline {
 
 namespace {
 using Make = std::unique_ptr<schedule::Planner> (*)();
@@ -120,4 +121,4 @@ std::string options_markdown() {
   return out;
 }
 
-}  // namespace spaplan::app
+}  // namespace spaplan::pipeline
