@@ -8,7 +8,7 @@ add_library(spaplan_bench
 )
 add_library(spaplan::bench ALIAS spaplan_bench)
 target_include_directories(spaplan_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE spaplan_warnings fmt::fmt)
+target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE spaplan::pipeline spaplan_warnings fmt::fmt)
 
 if(SPAPLAN_BUILD_BENCH)
   # Google Benchmark targets (configure with -DSPAPLAN_BUILD_BENCH=ON).

@@ -9,4 +9,4 @@ add_library(spaplan::service ALIAS spaplan_service)
 target_include_directories(spaplan_service PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(spaplan_service
   PUBLIC spaplan::interop spaplan::schedule spaplan::mission
-  PRIVATE spaplan::replan spaplan_warnings fmt::fmt pugixml::pugixml)
+  PRIVATE spaplan::replan spaplan::pipeline spaplan_warnings fmt::fmt pugixml::pugixml)

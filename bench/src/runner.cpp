@@ -23,7 +23,7 @@
 
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
-#include "spaplan/schedule/verify.hpp"
+#include "spaplan/pipeline/pipeline.hpp"
 #include "text.hpp"
 
 namespace spaplan::bench {
@@ -143,27 +143,31 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
   r = base;
   auto planner = o.make ? o.make(r.method) : nullptr;
   if (!planner) throw std::invalid_argument(fmt::format("unknown method \"{}\"", r.method));
-  schedule::Termination stop = schedule::Termination::time_limit(o.time_limit);
-  if (o.stop) stop = stop | schedule::Termination::flag(o.stop);
-  schedule::SolveResult res;
+  pipeline::Limits limits;
+  limits.time_limit = o.time_limit;
+  const schedule::Termination stop = pipeline::termination(limits, o.stop);
+  pipeline::Verified v;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    res = planner->solve(problem, schedule::SolveOptions{}, stop);
+    v = pipeline::solve_verified(*planner, problem, schedule::SolveOptions{}, stop);
   } catch (const std::bad_alloc&) {
-    res = {};
-    res.message = "out of memory";
+    v = {};
+    v.result.message = "out of memory";
   } catch (const std::exception& e) {
     // A method that throws is a row with status error, not a crash.
-    res = {};
-    res.message = e.what();
+    v = {};
+    v.result.message = e.what();
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!v.result.plan && v.seconds == 0)
+    v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const schedule::SolveResult& res = v.result;
+  r.seconds = v.seconds;
   r.status = schedule::to_string(res.status);
   r.message = res.message;
   if (res.plan) {
     const schedule::Plan& plan = *res.plan;
     // Every plan is checked before it counts; a failure is a bug.
-    auto errs = schedule::verify(problem, plan);
+    const auto& errs = v.violations;
     if (!errs.empty()) {
       ++out.verify_failures;
       out.report = fmt::format("VERIFICATION FAILED: {} on {} ({} violations):", r.method, r.instance, errs.size());

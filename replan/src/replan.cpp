@@ -58,14 +58,12 @@ Plan merge(const schedule::Problem& original, const Plan& old, const Residual& r
   std::map<std::string, const VehiclePlan*> res_by_id;
   for (const auto& vp : residual_plan.vehicles) res_by_id[vp.id] = &vp;
 
-  Plan out;
+  // The residual's objective, `.`, method, status and stats; the whole
+  // mission's name and spec; vehicles, cost and bound made below.
+  Plan out = residual_plan;
   out.scenario = old.scenario;
   out.spec = old.spec;
-  out.objective = residual_plan.objective;
-  out.dot = residual_plan.dot;
-  out.method = residual_plan.method;
-  out.status = residual_plan.status;
-  out.stats = residual_plan.stats;
+  out.vehicles.clear();
   std::vector<double> completion;
   for (int v = 0; v < m.vehicle_count(); ++v) {
     const std::string& id = m.vehicle(v).id;

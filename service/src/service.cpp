@@ -18,6 +18,8 @@
 #include "spaplan/replan/replan.hpp"
 #include "spaplan/schedule/plan.hpp"
 #include "spaplan/schedule/problem.hpp"
+#include "spaplan/pipeline/pipeline.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/service/service.hpp"
 #include "spaplan/spec/parser.hpp"
@@ -355,14 +357,11 @@ namespace {
 // The planning budget; `cfg_nodes` is the UxAS cfg's NumberNodesMaximum,
 // spaplan's node limit unless --node-limit overrides it (as in `solve`).
 schedule::Termination budget(const Options& o, std::optional<long long> cfg_nodes) {
-  schedule::Termination stop = schedule::Termination::time_limit(o.time_limit);
-  if (o.node_limit >= 0) {
-    stop = stop | schedule::Termination::node_limit(o.node_limit);
-  } else if (cfg_nodes && *cfg_nodes >= 0) {
-    stop = stop | schedule::Termination::node_limit(*cfg_nodes);
-  }
-  if (o.stop) stop = stop | schedule::Termination::flag(o.stop);
-  return stop;
+  pipeline::Limits l;
+  l.time_limit = o.time_limit;
+  l.node_limit = o.node_limit;
+  l.cfg_nodes = cfg_nodes;
+  return pipeline::termination(l, o.stop);
 }
 
 void write_text(const fs::path& p, const std::string& text) {
@@ -418,11 +417,7 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     interop::ImportResult imp = interop::import_uxas(dir.string(), m.o.import);
     for (const std::string& w : imp.warnings) log(fmt::format("{}: warning: {}", name, w));
     mission::Scenario s = std::move(imp.scenario);
-    if (!m.o.travel.empty()) {
-      s.travel = m.o.travel == "euclid"       ? mission::TravelModel::Euclid
-                 : m.o.travel == "visibility" ? mission::TravelModel::Visibility
-                                              : mission::TravelModel::Dubins;
-    }
+    pipeline::set_travel(s, m.o.travel);
     Current c;
     c.request = p.number;
     c.mission = std::make_unique<mission::Mission>(std::move(s));
@@ -436,14 +431,15 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
                           ? fmt::format(": node limit {} from its NumberNodesMaximum", *imp.node_limit)
                           : std::string()));
     }
-    schedule::SolveResult r = planner->solve(*c.problem, {}, budget(m.o, c.cfg_nodes));
+    pipeline::Verified v = pipeline::solve_verified(*planner, *c.problem, {}, budget(m.o, c.cfg_nodes));
+    const schedule::SolveResult& r = v.result;
     if (!r.plan) {
       ++counters_.failures;
       log(fmt::format("{}: no plan ({}{}); no response sent", name, schedule::to_string(r.status),
                       r.message.empty() ? "" : ": " + r.message));
       return std::nullopt;
     }
-    const std::vector<std::string> errs = schedule::verify(*c.problem, *r.plan);
+    const std::vector<std::string>& errs = v.violations;
     if (!errs.empty()) {
       ++counters_.failures;
       log(fmt::format("{}: internal error: the {} plan fails verification ({}); no response sent", name, r.plan->method,
