@@ -12,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "common.hpp"  // app::load_scenario (JSON files and UxAS folders)
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"  // pipeline::load_scenario (JSON files and UxAS folders)
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
 
@@ -44,7 +45,7 @@ inline Instance instance_from_scenario(mission::Scenario s, mission::CostKind co
 
 inline std::string source_dir() { return SPAPLAN_SOURCE_DIR; }
 
-inline mission::Scenario load(const std::string& relative) { return app::load_scenario(source_dir() + "/" + relative); }
+inline mission::Scenario load(const std::string& relative) { return pipeline::load_scenario(source_dir() + "/" + relative); }
 
 // Every scenario under scenarios/: JSON files and folders of UxAS messages.
 inline std::vector<std::string> scenario_paths() {

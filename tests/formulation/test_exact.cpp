@@ -38,7 +38,7 @@ TEST_CASE("exact matches enumerate on the shipped scenarios, by either proof") {
     for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
       std::optional<testing::Instance> in;
       try {
-        in = testing::instance_from_scenario(app::load_scenario(path), cost);
+        in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);
       } catch (const std::exception&) {
         continue;
       }

@@ -79,7 +79,7 @@ TEST_CASE("milp matches enumerate on every shipped scenario it can run on") {
     for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
       std::optional<testing::Instance> in;
       try {
-        in = testing::instance_from_scenario(app::load_scenario(path), cost);
+        in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);
       } catch (const std::exception& e) {
         // Operators the solvers do not support yet (windows, `~`).
         UNSCOPED_INFO(path << ": skipped: " << e.what());

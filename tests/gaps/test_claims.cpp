@@ -24,7 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "common.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -197,9 +198,9 @@ double tol(double x) { return 1e-6 * std::max(1.0, std::abs(x)); }
 // The methods that must prove the optimum on these instances when run
 // without limits, and say `infeasible` exactly when enumerate does (their
 // declared specs).
-bool exact_method(const std::string& m, mission::DotSemantics dot) { return app::find_planner(m)->exact(dot); }
+bool exact_method(const std::string& m, mission::DotSemantics dot) { return pipeline::find_planner(m)->exact(dot); }
 bool proves_infeasible(const std::string& m, mission::DotSemantics dot) {
-  const schedule::PlannerSpecs* s = app::find_planner(m);
+  const schedule::PlannerSpecs* s = pipeline::find_planner(m);
   return s->proves_infeasible && (dot == mission::DotSemantics::Completion || s->dot_assignment);
 }
 
@@ -239,18 +240,18 @@ void check_case(const char* travel) {
     std::vector<std::pair<std::string, std::string>> extra;
   };
   std::vector<Run> runs;
-  for (const auto& m : app::planner_names())
+  for (const auto& m : pipeline::planner_names())
     if (m != "enumerate") runs.push_back({m, {}});
   runs.push_back({"exact", {{"refine", "ipopt"}}});
   runs.push_back({"milp", {{"refine", "nlopt"}}});
   for (const Run& run : runs) {
     schedule::SolveOptions so;
     for (const auto& [k, v] : run.extra)
-      RC_ASSERT(schedule::set_from_text(so.values, app::find_planner(run.method)->options, k, v).empty());
+      RC_ASSERT(schedule::set_from_text(so.values, pipeline::find_planner(run.method)->options, k, v).empty());
     const bool refining = !run.extra.empty();
     schedule::SolveResult r;
     try {
-      r = app::make_planner(run.method)->solve(p, so, {});
+      r = pipeline::make_planner(run.method)->solve(p, so, {});
     } catch (const std::exception& ex) {
       RC_FAIL(fmt::format("{}{} threw: {}", run.method, refining ? "+refine" : "", ex.what()));
     }

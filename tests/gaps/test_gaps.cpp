@@ -8,7 +8,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "common.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/bench/runner.hpp"
 
 using namespace spaplan;
@@ -19,7 +20,7 @@ namespace {
 // whose specs say they are exact under the instance's `.`. Any other
 // registered method is treated as a heuristic.
 bool is_exact(const std::string& m, mission::DotSemantics dot) {
-  const schedule::PlannerSpecs* s = app::find_planner(m);
+  const schedule::PlannerSpecs* s = pipeline::find_planner(m);
   return s && s->exact(dot);
 }
 
@@ -35,7 +36,7 @@ std::vector<std::string> instance_files() {
 }  // namespace
 
 TEST_CASE("optimality gaps on scenarios/generated") {
-  const auto methods = app::planner_names();
+  const auto methods = pipeline::planner_names();
   for (const char* required : {"enumerate", "greedy", "bnb"})
     REQUIRE(std::find(methods.begin(), methods.end(), required) != methods.end());
   const auto files = instance_files();
@@ -46,14 +47,14 @@ TEST_CASE("optimality gaps on scenarios/generated") {
   o.methods = {"enumerate"};
   for (const auto& m : methods)
     if (m != "enumerate") o.methods.push_back(m);
-  o.make = [](const std::string& m) { return app::make_planner(m); };
+  o.make = [](const std::string& m) { return pipeline::make_planner(m); };
   o.time_limit = 60;  // generous: these solve in well under a second
   std::vector<std::string> reports;
   o.report = [&](const std::string& s) { reports.push_back(s); };
 
   for (const auto& f : files) {
     bench::BenchSummary sum;
-    mission::Scenario scenario = app::load_scenario(f);
+    mission::Scenario scenario = pipeline::load_scenario(f);
     const mission::DotSemantics dot = scenario.dot;
     const auto rows = bench::run_instance(bench::make_instance(std::move(scenario)), o, sum);
     INFO(f);

@@ -1,1 +1,1 @@
-spaplan_add_test(test_pipeline SOURCES test_registry.cpp LIBS spaplan_app_lib fmt::fmt)
+spaplan_add_test(test_pipeline SOURCES test_registry.cpp test_pipeline.cpp LIBS spaplan::pipeline fmt::fmt)

@@ -7,7 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "common.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
 
@@ -35,11 +36,11 @@ bool wall_clock_by_name(const std::string& k) {
 
 TEST_CASE("registry: one entry per method, specs as declared") {
   std::set<std::string> names;
-  for (const auto& s : app::planner_specs()) {
+  for (const auto& s : pipeline::planner_specs()) {
     INFO(s.name);
     CHECK(names.insert(s.name).second);
     CHECK_FALSE(s.summary.empty());
-    auto p = app::make_planner(s.name);
+    auto p = pipeline::make_planner(s.name);
     REQUIRE(p);
     CHECK(p->name() == s.name);
     // An exact method proves infeasibility too; one without `--dot
@@ -61,17 +62,17 @@ TEST_CASE("registry: one entry per method, specs as declared") {
       if (o.default_text != "none") CHECK(schedule::parse_option(o, o.default_text, &why));
     }
   }
-  CHECK_FALSE(app::make_planner("nope"));
-  CHECK(app::find_planner("nope") == nullptr);
+  CHECK_FALSE(pipeline::make_planner("nope"));
+  CHECK(pipeline::find_planner("nope") == nullptr);
   for (const auto& st : schedule::common_stats())
     CHECK((st.kind == schedule::StatKind::Seconds) == wall_clock_by_name(st.key));
 }
 
 TEST_CASE("registry: an option declared by several methods is declared alike") {
-  for (const auto& s : app::planner_specs())
+  for (const auto& s : pipeline::planner_specs())
     for (const auto& o : s.options) {
-      const auto all = app::planner_options();
-      const app::RegisteredOption* r = app::find_option(all, o.name);
+      const auto all = pipeline::planner_options();
+      const pipeline::RegisteredOption* r = pipeline::find_option(all, o.name);
       REQUIRE(r);
       CHECK(r->spec.type == o.type);
       CHECK(r->spec.flag == o.flag);
@@ -84,11 +85,11 @@ TEST_CASE("registry: an option declared by several methods is declared alike") {
 }
 
 TEST_CASE("registry: options read from text by their declarations") {
-  const auto all = app::planner_options();
-  const auto& refine = app::find_option(all, "refine")->spec;
-  const auto& weight = app::find_option(all, "energy_weight")->spec;
-  const auto& budget = app::find_option(all, "node_budget")->spec;
-  const auto& dominance = app::find_option(all, "dominance")->spec;
+  const auto all = pipeline::planner_options();
+  const auto& refine = pipeline::find_option(all, "refine")->spec;
+  const auto& weight = pipeline::find_option(all, "energy_weight")->spec;
+  const auto& budget = pipeline::find_option(all, "node_budget")->spec;
+  const auto& dominance = pipeline::find_option(all, "dominance")->spec;
   std::string why;
   CHECK(std::get<std::string>(*schedule::parse_option(refine, "nlopt", &why)) == "nlopt");
   CHECK_FALSE(schedule::parse_option(refine, "snopt", &why));
@@ -102,9 +103,9 @@ TEST_CASE("registry: options read from text by their declarations") {
   CHECK(std::get<bool>(*schedule::parse_option(dominance, "off", &why)) == false);
   CHECK_FALSE(schedule::parse_option(dominance, "maybe", &why));
   schedule::OptionValues v;
-  CHECK(schedule::set_from_text(v, app::find_planner("bnb")->options, "dominance", "false").empty());
+  CHECK(schedule::set_from_text(v, pipeline::find_planner("bnb")->options, "dominance", "false").empty());
   CHECK(v.get_bool("dominance") == false);
-  CHECK_FALSE(schedule::set_from_text(v, app::find_planner("bnb")->options, "refine", "ipopt").empty());
+  CHECK_FALSE(schedule::set_from_text(v, pipeline::find_planner("bnb")->options, "refine", "ipopt").empty());
   CHECK_FALSE(v.has("refine"));
 }
 
@@ -119,7 +120,7 @@ TEST_CASE("registry: the tables in docs/algorithms.md are the generated ones") {
   REQUIRE(b != std::string::npos);
   REQUIRE(e != std::string::npos);
   const std::string shown = doc.substr(b + begin.size(), e - b - begin.size());
-  CHECK(shown == app::planners_markdown() + "\n" + app::options_markdown());
+  CHECK(shown == pipeline::planners_markdown() + "\n" + pipeline::options_markdown());
 }
 
 // Every key of every plan's stats is declared, with its kind, so that
@@ -134,9 +135,9 @@ TEST_CASE("registry: every stat a planner writes is declared") {
                         {"scenarios/tutorial/avalanche-window.json", "completion"},
                         {"scenarios/generated/sync-v3-t4-s1.json", "completion"}};
   for (const Case& c : cases) {
-    mission::Mission m(app::load_scenario(source_path(c.file)));
-    const schedule::Problem p = schedule::bind(m, m.scenario().objective, app::dot_or(c.dot, m.scenario().dot));
-    for (const auto& s : app::planner_specs()) {
+    mission::Mission m(pipeline::load_scenario(source_path(c.file)));
+    const schedule::Problem p = schedule::bind(m, m.scenario().objective, pipeline::dot_or(c.dot, m.scenario().dot));
+    for (const auto& s : pipeline::planner_specs()) {
       std::vector<schedule::SolveOptions> runs(1);
       if (s.refines) {
         runs.emplace_back().values.set("refine", std::string("ipopt"));
@@ -146,7 +147,7 @@ TEST_CASE("registry: every stat a planner writes is declared") {
         // Also a run stopped at once (its stats differ).
         for (bool stopped : {false, true}) {
           const auto stop = stopped ? schedule::Termination::node_limit(0) : schedule::Termination();
-          const schedule::SolveResult r = app::make_planner(s.name)->solve(p, o, stop);
+          const schedule::SolveResult r = pipeline::make_planner(s.name)->solve(p, o, stop);
           if (!r.plan) continue;
           for (auto it = r.plan->stats.begin(); it != r.plan->stats.end(); ++it) {
             INFO(fmt::format("{} on {} ({}): stat \"{}\" = {}", s.name, c.file, c.dot, it.key(), it.value().dump()));

@@ -18,7 +18,7 @@ if(TARGET spaplan_interop AND EXISTS ${PROJECT_SOURCE_DIR}/interop/include/spapl
 endif()
 
 # --- every planner under a stop condition that has already fired
-spaplan_add_test(test_planner_limits SOURCES test_planner_limits.cpp LIBS spaplan_app_lib spaplan::bench)
+spaplan_add_test(test_planner_limits SOURCES test_planner_limits.cpp LIBS spaplan::pipeline spaplan::bench)
 
 # --- solver faults: failures and early stops are reported, with a fallback
 spaplan_add_test(test_solver_faults SOURCES test_solver_faults.cpp LIBS spaplan::formulation spaplan::solvers)

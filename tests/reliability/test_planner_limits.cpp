@@ -10,7 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "common.hpp"  // app::make_planner, app::planner_names
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"  // pipeline::make_planner, pipeline::planner_names
 #include "spaplan/bench/generator.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/planner.hpp"
@@ -39,8 +40,8 @@ struct Fixture {
 void check_all(const schedule::Termination& stop, Status expected) {
   Fixture big("tests/reliability/data/chain-v5-t30.json");
   Fixture small("tests/reliability/data/parallel-v3-t7.json");
-  for (const std::string& name : app::planner_names()) {
-    auto planner = app::make_planner(name);
+  for (const std::string& name : pipeline::planner_names()) {
+    auto planner = pipeline::make_planner(name);
     REQUIRE(planner);
     const Fixture& f = name == "enumerate" ? small : big;
     schedule::SolveResult r;
@@ -88,11 +89,11 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
     mission::Mission m(bench::generate({family, 16, 400, 1}));
     const schedule::Problem p = schedule::bind(m, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
     std::vector<std::pair<std::string, bool>> runs;
-    for (const std::string& name : app::planner_names()) runs.emplace_back(name, false);
+    for (const std::string& name : pipeline::planner_names()) runs.emplace_back(name, false);
     runs.emplace_back("milp", true);
     runs.emplace_back("exact", true);
     for (const auto& [name, refine] : runs) {
-      auto planner = app::make_planner(name);
+      auto planner = pipeline::make_planner(name);
       REQUIRE(planner);
       schedule::SolveOptions o;
       if (refine) o.values.set("refine", std::string("ipopt"));
@@ -144,7 +145,7 @@ TEST_CASE("milp and exact stopped by a short limit report no infeasibility and a
   mission::Mission m(bench::generate({"parallel", 3, 100, 1}));
   const schedule::Problem p = schedule::bind(m, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
   for (const std::string name : {"milp", "exact"}) {
-    auto planner = app::make_planner(name);
+    auto planner = pipeline::make_planner(name);
     const auto r = planner->solve(p, {}, schedule::Termination::time_limit(0.3));
     INFO(name << ": status " << schedule::to_string(r.status) << ", " << r.message);
     CHECK(r.status == Status::TimeLimit);

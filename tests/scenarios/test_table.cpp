@@ -7,7 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -50,13 +51,13 @@ std::vector<Row> read_table() {
 
 TEST_CASE("scenario table: every exact method proves the expected optimum") {
   for (const auto& row : read_table()) {
-    mission::Mission m(app::load_scenario(std::string(SPAPLAN_SOURCE_DIR) + "/" + row.scenario));
+    mission::Mission m(pipeline::load_scenario(std::string(SPAPLAN_SOURCE_DIR) + "/" + row.scenario));
     auto cost = row.objective == "minmax" ? mission::CostKind::Minmax : mission::CostKind::Cumulative;
     auto dot = row.dot == "assignment" ? mission::DotSemantics::Assignment : mission::DotSemantics::Completion;
     auto p = schedule::bind(m, cost, dot);
     for (const auto& method : row.methods) {
       INFO(fmt::format("{} {} {} --method {}", row.scenario, row.objective, row.dot, method));
-      auto planner = app::make_planner(method);
+      auto planner = pipeline::make_planner(method);
       REQUIRE(planner);
       auto r = planner->solve(p, {}, {});
       REQUIRE(r.plan);
