@@ -79,7 +79,7 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
   o.methods = a.methods.empty() ? known : bench::parse_word_list(a.methods);
   if (o.methods.empty()) throw mission::InputError("--methods", "no method given");
   for (const auto& m : o.methods)
-    if (std::find(known.begin(), known.end(), m) == known.end())
+    if (!pipeline::find_planner(m))
       throw mission::InputError("--methods",
                                 fmt::format("unknown method \"{}\" (known: {})", m, fmt::join(known, ", ")));
   o.make = [](const std::string& m) { return make_planner(m); };

@@ -179,7 +179,7 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
       if (std::isfinite(plan.lower_bound)) r.lower_bound = plan.lower_bound;  // else none proven
       r.nodes = nodes_of(plan.stats);
     }
-  } else if (res.status != schedule::Status::Error && res.status != schedule::Status::Infeasible &&
+  } else if (res.ok() && res.status != schedule::Status::Infeasible &&
              res.lower_bound > 0 && std::isfinite(res.lower_bound)) {
     r.lower_bound = res.lower_bound;  // stopped without a plan, with a bound
   }

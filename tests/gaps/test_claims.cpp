@@ -242,8 +242,10 @@ void check_case(const char* travel) {
   std::vector<Run> runs;
   for (const auto& m : pipeline::planner_names())
     if (m != "enumerate") runs.push_back({m, {}});
-  runs.push_back({"exact", {{"refine", "ipopt"}}});
-  runs.push_back({"milp", {{"refine", "nlopt"}}});
+  // Every method that refines, once with each backend in turn (by its specs).
+  int refiners = 0;
+  for (const auto& s : pipeline::planner_specs())
+    if (s.refines) runs.push_back({s.name, {{"refine", refiners++ % 2 ? "ipopt" : "nlopt"}}});
   for (const Run& run : runs) {
     schedule::SolveOptions so;
     for (const auto& [k, v] : run.extra)
