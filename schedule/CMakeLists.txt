@@ -15,6 +15,8 @@ add_library(spaplan_schedule_objects OBJECT
   src/verify.cpp
   src/verify_term.cpp
   src/planner.cpp
+  src/options.cpp
+  src/stats.cpp
   src/enumerate.cpp
 )
 target_include_directories(spaplan_schedule_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -8,16 +8,21 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "common.hpp"
+#include "spaplan/pipeline/registry.hpp"
+#include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/bench/runner.hpp"
 
 using namespace spaplan;
 
 namespace {
 
-// The methods that must prove optimality on these small instances. Any
-// other registered method is treated as a heuristic.
-bool is_exact(const std::string& m) { return m == "enumerate" || m == "bnb" || m == "milp" || m == "exact"; }
+// The methods that must prove optimality on these small instances: those
+// whose specs say they are exact under the instance's `.`. Any other
+// registered method is treated as a heuristic.
+bool is_exact(const std::string& m, mission::DotSemantics dot) {
+  const schedule::PlannerSpecs* s = pipeline::find_planner(m);
+  return s && s->exact(dot);
+}
 
 std::vector<std::string> instance_files() {
   namespace fs = std::filesystem;
@@ -31,7 +36,7 @@ std::vector<std::string> instance_files() {
 }  // namespace
 
 TEST_CASE("optimality gaps on scenarios/generated") {
-  const auto methods = app::planner_names();
+  const auto methods = pipeline::planner_names();
   for (const char* required : {"enumerate", "greedy", "bnb"})
     REQUIRE(std::find(methods.begin(), methods.end(), required) != methods.end());
   const auto files = instance_files();
@@ -42,14 +47,16 @@ TEST_CASE("optimality gaps on scenarios/generated") {
   o.methods = {"enumerate"};
   for (const auto& m : methods)
     if (m != "enumerate") o.methods.push_back(m);
-  o.make = [](const std::string& m) { return app::make_planner(m); };
+  o.make = [](const std::string& m) { return pipeline::make_planner(m); };
   o.time_limit = 60;  // generous: these solve in well under a second
   std::vector<std::string> reports;
   o.report = [&](const std::string& s) { reports.push_back(s); };
 
   for (const auto& f : files) {
     bench::BenchSummary sum;
-    const auto rows = bench::run_instance(bench::make_instance(app::load_scenario(f)), o, sum);
+    mission::Scenario scenario = pipeline::load_scenario(f);
+    const mission::DotSemantics dot = scenario.dot;
+    const auto rows = bench::run_instance(bench::make_instance(std::move(scenario)), o, sum);
     INFO(f);
     CHECK(sum.verify_failures == 0);
     CHECK(sum.bound_conflicts == 0);
@@ -68,7 +75,7 @@ TEST_CASE("optimality gaps on scenarios/generated") {
       if (!r.cost) continue;  // (the status and message say why)
       CHECK(*r.cost >= opt - 1e-6);
       if (r.lower_bound) CHECK(*r.lower_bound <= opt + 1e-6);
-      if (is_exact(r.method)) {
+      if (is_exact(r.method, dot)) {
         CHECK(r.status == "optimal");
         CHECK(r.gap.value_or(1) == Approx(0).margin(1e-9));
         CHECK(*r.cost == Approx(opt).epsilon(1e-9));
