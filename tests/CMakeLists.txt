@@ -1,35 +1,55 @@
-# One test folder per module; one Catch2 main shared by all test programs.
+# One test folder per module; the test-support library (support/: the
+# Catch2 main and the shared helpers) linked into every test program.
 find_package(Catch2 2.13 REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(Catch)
 
-add_library(spaplan_catch_main STATIC catch_main.cpp)
-target_link_libraries(spaplan_catch_main PUBLIC Catch2::Catch2)
-target_compile_definitions(spaplan_catch_main PUBLIC SPAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The test programs' own code compiles at -O1 -g1 in the default build type
+# (RelWithDebInfo: -O2 -g): a third less compile time for Catch2's and
+# RapidCheck's templates, with line tables for stack traces. The libraries
+# under test keep the build type's flags (docs/reliability.md, "CI time").
+option(SPAPLAN_TEST_FAST_FLAGS "Compile test programs at -O1 -g1 in RelWithDebInfo" ON)
+
+add_subdirectory(support)
 
 # spaplan_add_test(NAME sources... LIBS libs...)
 function(spaplan_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE spaplan_catch_main spaplan_warnings rapidcheck ${T_LIBS})
+  target_link_libraries(${name} PRIVATE spaplan_test_support spaplan_warnings ${T_LIBS})
+  if(SPAPLAN_TEST_FAST_FLAGS)
+    target_compile_options(${name} PRIVATE "$<$<CONFIG:RelWithDebInfo>:-O1;-g1>")
+  endif()
   catch_discover_tests(${name} PROPERTIES ENVIRONMENT "SPAPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# spaplan_check_cli(NAME PREFIX p WORKDIR dir EXIT code ARGS ... [ERR_HAS text] [OUT_HAS text]):
-# one run of the spaplan command line checked by tests/interop/check_cli.cmake
-# (exit code, and text that stderr / stdout must contain), as test PREFIX.NAME.
+# spaplan_check_cli(NAME [PREFIX p] WORKDIR dir EXIT code ARGS ... [ERR first-line] [ERR_REGEX re]
+#                   [ERR_HAS text] [OUT_REGEX re] [OUT_HAS text] [DEPENDS name]):
+# one run of the spaplan command line checked by tests/support/check_cli.cmake
+# (exit code, stderr's first line, text that stderr / stdout must contain or
+# match), as test PREFIX.NAME; DEPENDS names a test of the same PREFIX.
 function(spaplan_check_cli name)
-  cmake_parse_arguments(T "" "PREFIX;WORKDIR;EXIT;ERR_HAS;OUT_HAS" "ARGS" ${ARGN})
-  # Escaped, so add_test passes the list as one -D argument.
-  string(REPLACE ";" "\\;" args "${T_ARGS}")
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${T_WORKDIR})
-  if(DEFINED T_ERR_HAS)
-    list(APPEND defs "-DERR_HAS=${T_ERR_HAS}")
+  cmake_parse_arguments(T "" "PREFIX;WORKDIR;EXIT;ERR;ERR_REGEX;ERR_HAS;OUT_REGEX;OUT_HAS;DEPENDS" "ARGS" ${ARGN})
+  set(full ${name})
+  if(DEFINED T_PREFIX)
+    set(full ${T_PREFIX}.${name})
   endif()
-  if(DEFINED T_OUT_HAS)
-    list(APPEND defs "-DOUT_HAS=${T_OUT_HAS}")
+  # add_test would split a list at its semicolons: pass the arguments
+  # joined by a separator that the script splits again.
+  list(JOIN T_ARGS "@@" joined)
+  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${joined}" -DEXIT=${T_EXIT} -DWORKDIR=${T_WORKDIR})
+  foreach(k ERR ERR_REGEX ERR_HAS OUT_REGEX OUT_HAS)
+    if(DEFINED T_${k})
+      list(APPEND defs "-D${k}=${T_${k}}")
+    endif()
+  endforeach()
+  add_test(NAME ${full} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/support/check_cli.cmake)
+  if(DEFINED T_DEPENDS)
+    if(DEFINED T_PREFIX)
+      set(T_DEPENDS ${T_PREFIX}.${T_DEPENDS})
+    endif()
+    set_tests_properties(${full} PROPERTIES DEPENDS ${T_DEPENDS})
   endif()
-  add_test(NAME ${T_PREFIX}.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/interop/check_cli.cmake)
 endfunction()
 
 add_subdirectory(spec)

@@ -24,6 +24,24 @@ bool operator==(const Term& a, const Term& b) {
   return true;
 }
 
+const char* op_name(Op op) {
+  switch (op) {
+    case Op::Atom:
+      return "Atom";
+    case Op::Alt:
+      return "Alt";
+    case Op::Par:
+      return "Par";
+    case Op::Seq:
+      return "Seq";
+    case Op::Sync:
+      return "Sync";
+    case Op::StartAfter:
+      return "StartAfter";
+  }
+  return "?";
+}
+
 std::string label(const Term& atom) {
   if (atom.vehicle) return atom.task + "@" + *atom.vehicle;
   return atom.task;

@@ -141,24 +141,6 @@ class Printer {
   }
 };
 
-const char* op_name(Op op) {
-  switch (op) {
-    case Op::Atom:
-      return "Atom";
-    case Op::Alt:
-      return "Alt";
-    case Op::Par:
-      return "Par";
-    case Op::Seq:
-      return "Seq";
-    case Op::Sync:
-      return "Sync";
-    case Op::StartAfter:
-      return "StartAfter";
-  }
-  return "?";
-}
-
 void tree(const Term& t, std::size_t indent, std::string& out) {
   out.append(2 * indent, ' ');
   out += op_name(t.op);

@@ -3,23 +3,9 @@ set(SC ${PROJECT_SOURCE_DIR}/scenarios)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${WORK})
 
-# spaplan_cli_test(NAME EXIT code ARGS ... [ERR first-line] [OUT_REGEX re])
+# spaplan_cli_test(NAME EXIT code ARGS ... [ERR first-line] [OUT_REGEX re]), test cli.NAME.
 function(spaplan_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;ERR;ERR_REGEX;OUT_REGEX" "ARGS" ${ARGN})
-  # add_test would split a list at its semicolons: pass the arguments
-  # joined by a separator that the script splits again.
-  list(JOIN T_ARGS "@@" joined)
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${joined}" -DEXIT=${T_EXIT} -DWORKDIR=${WORK})
-  if(DEFINED T_ERR)
-    list(APPEND defs "-DERR=${T_ERR}")
-  endif()
-  if(DEFINED T_ERR_REGEX)
-    list(APPEND defs "-DERR_REGEX=${T_ERR_REGEX}")
-  endif()
-  if(DEFINED T_OUT_REGEX)
-    list(APPEND defs "-DOUT_REGEX=${T_OUT_REGEX}")
-  endif()
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+  spaplan_check_cli(${name} PREFIX cli WORKDIR ${WORK} ${ARGN})
 endfunction()
 
 spaplan_cli_test(parse_example EXIT 0 ARGS parse "((A@v1 + A@v2) || B@v3) . (C@v1 + C@v2 + C@v3)"

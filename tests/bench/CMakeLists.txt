@@ -1,17 +1,10 @@
 spaplan_add_test(test_bench SOURCES test_generator.cpp test_runner.cpp LIBS spaplan::bench spaplan::schedule fmt::fmt)
 
-# The subcommands end to end (the checker script of tests/app).
+# The subcommands end to end, tests cli.NAME.
 set(BENCH_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${BENCH_WORK})
 function(spaplan_bench_cli name)
-  cmake_parse_arguments(T "" "EXIT;OUT_REGEX" "ARGS" ${ARGN})
-  # Escaped, so the list reaches the script as one -D value.
-  string(REPLACE ";" "\\;" args "${T_ARGS}")
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${args}" -DEXIT=${T_EXIT} -DWORKDIR=${BENCH_WORK})
-  if(DEFINED T_OUT_REGEX)
-    list(APPEND defs "-DOUT_REGEX=${T_OUT_REGEX}")
-  endif()
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/app/check_cli.cmake)
+  spaplan_check_cli(${name} PREFIX cli WORKDIR ${BENCH_WORK} ${ARGN})
 endfunction()
 spaplan_bench_cli(generate_stdout EXIT 0 ARGS generate --family sync --vehicles 2 --tasks 5 --seed 3
                   OUT_REGEX "\"name\": \"sync-v2-t5-s3\"")

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -73,7 +73,7 @@ TEST_CASE("Dubins travel: every bound stays below the optimum when the triangle 
 
 TEST_CASE("a dive stopped by an interrupt proves only the root bound, even with an upper bound given") {
   // Long enough that the dive polls the termination before it ends.
-  bnb_test::Instance f = bnb_test::parallel_points(3, 300, 7, mission::CostKind::Cumulative);
+  spaplan::testing::Instance f = spaplan::testing::parallel_points(3, 300, 7, mission::CostKind::Cumulative);
   std::atomic<bool> flag{true};
   bnb::SearchOptions so;
   so.upper_bound = 1e12;  // far above any plan: nothing is proven by it
@@ -97,7 +97,7 @@ TEST_CASE("greedy mode stopped after a dead-end dive reports the root bound, not
     spec += fmt::format(" || T{}", i);
   }
   ts += "]";
-  bnb_test::Instance f = bnb_test::make(vs, ts, spec, mission::CostKind::Cumulative);
+  spaplan::testing::Instance f = spaplan::testing::make_instance(vs, ts, spec, mission::CostKind::Cumulative);
   std::atomic<bool> flag{true};
   bnb::SearchOptions so;
   so.first_incumbent_only = true;

@@ -1,7 +1,7 @@
 // The planners: Remark 3.3 of the paper, Algorithm 1, the large greedy case.
 #include <catch2/catch.hpp>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
@@ -38,7 +38,7 @@ TEST_CASE("Remark 3.3: an assignment-semantics optimum breaks completion order")
 
   // A is far from everyone; C is close to v2, which does not fly A: under
   // assignment semantics v2 flies C at once, long before A ends.
-  auto f = bnb_test::make(R"([{"id": "v1", "position": [0, 0], "speed": 20}, {"id": "v2", "position": [1000, 0], "speed": 20}])",
+  auto f = spaplan::testing::make_instance(R"([{"id": "v1", "position": [0, 0], "speed": 20}, {"id": "v2", "position": [1000, 0], "speed": 20}])",
                           R"([{"id": "A", "position": [6000, 0], "duration": 60}, {"id": "C", "position": [1100, 0], "duration": 60}])",
                           "A@v1 . (C@v1 + C@v2)", mission::CostKind::Cumulative, mission::DotSemantics::Assignment);
   auto fc = schedule::bind(*f.mission, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
@@ -82,7 +82,7 @@ TEST_CASE("Algorithm 1 on the paper's scenarios") {
 }
 
 TEST_CASE("greedy plans 8 vehicles x 200 parallel tasks") {
-  auto f = bnb_test::parallel_points(8, 200, 1, mission::CostKind::Minmax);
+  auto f = spaplan::testing::parallel_points(8, 200, 1, mission::CostKind::Minmax);
   bnb::GreedyPlanner g;
   auto r = g.solve(f.problem, {}, {});
   REQUIRE(r.plan);
@@ -98,7 +98,7 @@ TEST_CASE("alg1 measures a relative window after S from the end of the previous 
                              {"id": "v2", "position": [0, 100], "speed": 10}])";
   const char* tasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
                           {"id": "B", "position": [0, 200], "duration": 7}])";
-  auto f = bnb_test::make(vehicles, tasks, "A@v1 S[3] B@v2 -[0,20]");
+  auto f = spaplan::testing::make_instance(vehicles, tasks, "A@v1 S[3] B@v2 -[0,20]");
   bnb::Alg1Planner a1;
   const auto r = a1.solve(f.problem, {}, {});
   REQUIRE(r.plan);
@@ -106,7 +106,7 @@ TEST_CASE("alg1 measures a relative window after S from the end of the previous 
   CHECK(r.plan->vehicles[1].schedule[0].start == Approx(18.0));
   // Measured from the mission start it would have to end by 20: still
   // feasible here, so tighten it until only the right reading works.
-  auto g = bnb_test::make(vehicles, tasks, "A@v1 S[3] B@v2 -[0,10.5]");
+  auto g = spaplan::testing::make_instance(vehicles, tasks, "A@v1 S[3] B@v2 -[0,10.5]");
   const auto s = a1.solve(g.problem, {}, {});
   REQUIRE(s.plan);  // B ends at 25 <= 15 + 10.5
   CHECK(schedule::verify(g.problem, *s.plan).empty());
@@ -118,7 +118,7 @@ TEST_CASE("after an S, only the first operand of `~` starts at the synchronized 
   const char* tasks = R"([{"id": "T0", "position": [0, 600], "duration": 0},
                           {"id": "T1", "position": [100, 700], "duration": 60, "vehicles": ["v0"]},
                           {"id": "T2", "position": [400, 0], "duration": 60}])";
-  auto f = bnb_test::make(vehicles, tasks, "(T2 within(500) S (T0@v0 ~ T1) S (T1@v0 within(200) + T0@v1))");
+  auto f = spaplan::testing::make_instance(vehicles, tasks, "(T2 within(500) S (T0@v0 ~ T1) S (T1@v0 within(200) + T0@v1))");
   schedule::EnumeratePlanner en;
   bnb::BnbPlanner bb;
   const auto e = en.solve(f.problem, {}, {});
@@ -132,7 +132,7 @@ TEST_CASE("after an S, only the first operand of `~` starts at the synchronized 
 TEST_CASE("assignment order: t1 . t2 . t3 costs 30, not 20, for every planner (issue 15)", "[bnb][dot]") {
   // v1 is near t3 and t1; flying t3 first would give 20, but `.` orders the
   // assignments: t1 before t2 before t3, also on v1.
-  auto f = bnb_test::make(
+  auto f = spaplan::testing::make_instance(
       R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 1000], "speed": 10}])",
       R"([{"id": "t1", "position": [200, 0], "duration": 0}, {"id": "t2", "position": [0, 1100], "duration": 0},
           {"id": "t3", "position": [100, 0], "duration": 0}])",
@@ -167,7 +167,7 @@ TEST_CASE("assignment order: t1 . t2 . t3 costs 30, not 20, for every planner (i
 TEST_CASE("assignment order: the planners never return the cycle of (a . b) || (c . d) (issue 15)", "[bnb][dot]") {
   // d and a are next to v1, b and c next to v2, and every other placement is
   // far: the per-vehicle reading's optimum v1: d, a and v2: b, c is a cycle.
-  auto f = bnb_test::make(
+  auto f = spaplan::testing::make_instance(
       R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [5000, 0], "speed": 10}])",
       R"([{"id": "a", "position": [200, 0], "duration": 0}, {"id": "b", "position": [5000, 100], "duration": 0},
           {"id": "c", "position": [5000, 200], "duration": 0}, {"id": "d", "position": [100, 0], "duration": 0}])",

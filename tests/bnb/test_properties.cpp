@@ -6,7 +6,8 @@
 
 #include <cmath>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -29,8 +30,8 @@ std::string schedule_text(const schedule::Plan& p) {
 }
 
 void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
-  const auto r = *bnb_test::gen_random_spec();
-  bnb_test::Instance f = bnb_test::make(r.vehicles, r.tasks, r.spec, cost, dot);
+  const auto r = *spaplan::testing::gen_random_spec();
+  spaplan::testing::Instance f = spaplan::testing::make_instance(r.vehicles, r.tasks, r.spec, cost, dot);
   const auto& p = f.problem;
   RC_PRE(schedule::enumerate_candidates(p) <= 20000.0);
   RC_TAG(std::string(mission::to_string(cost)) + "/" + mission::to_string(dot));
@@ -98,8 +99,8 @@ void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
 // it must still prove enumerate's optimum, and report infeasible exactly
 // when enumerate does.
 void check_timed_instance(mission::CostKind cost, mission::DotSemantics dot) {
-  const auto r = *bnb_test::gen_random_spec(5, true);
-  bnb_test::Instance f = bnb_test::make(r.vehicles, r.tasks, r.spec, cost, dot);
+  const auto r = *spaplan::testing::gen_random_spec(5, true);
+  spaplan::testing::Instance f = spaplan::testing::make_instance(r.vehicles, r.tasks, r.spec, cost, dot);
   const auto& p = f.problem;
   RC_PRE(schedule::enumerate_candidates(p) <= 5000.0);
   RC_LOG() << r.spec << "\n" << r.vehicles << "\n" << r.tasks << "\n";
@@ -170,7 +171,7 @@ TEST_CASE("bnb equals enumerate on random layered missions under assignment orde
     }
     spec += ")";
     const auto cost = *rc::gen::element(mission::CostKind::Minmax, mission::CostKind::Cumulative);
-    auto f = bnb_test::make(vs + "]", ts + "]", spec, cost, mission::DotSemantics::Assignment);
+    auto f = spaplan::testing::make_instance(vs + "]", ts + "]", spec, cost, mission::DotSemantics::Assignment);
     RC_PRE(schedule::enumerate_candidates(f.problem) <= 30000.0);
     RC_LOG() << spec << "\n" << vs << "]\n" << ts << "]\n";
     schedule::EnumeratePlanner en;

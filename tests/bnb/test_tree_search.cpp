@@ -5,7 +5,8 @@
 
 #include <atomic>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -33,7 +34,7 @@ std::string six_vehicles() {
 namespace {
 void check_offered_moves(mission::DotSemantics dot) {
   {
-    const auto r = *bnb_test::gen_random_spec(6);
+    const auto r = *spaplan::testing::gen_random_spec(6);
     std::string spec = r.spec;
     // Bare atoms only: explicit vehicles could make joint moves infeasible.
     for (std::size_t at; (at = spec.find('@')) != std::string::npos;) spec.erase(at, 3);
@@ -42,7 +43,7 @@ void check_offered_moves(mission::DotSemantics dot) {
       std::size_t end = tasks.find(']', at);
       tasks.erase(at, end - at + 1);
     }
-    auto f = bnb_test::make(six_vehicles(), tasks, spec, mission::CostKind::Cumulative, dot);
+    auto f = spaplan::testing::make_instance(six_vehicles(), tasks, spec, mission::CostKind::Cumulative, dot);
     RC_LOG() << spec << "\n";
     spec::State s = f.problem.term;
     std::vector<std::vector<int>> prefix;
@@ -77,8 +78,8 @@ TEST_CASE("the compiled enabling and joint moves equal spec::moves() along rando
 }
 
 TEST_CASE("tree search proves small optima") {
-  auto cum = bnb_test::make(kVehicles, kTasks, "A || B || C", mission::CostKind::Cumulative);
-  auto mm = bnb_test::make(kVehicles, kTasks, "A || B || C", mission::CostKind::Minmax);
+  auto cum = spaplan::testing::make_instance(kVehicles, kTasks, "A || B || C", mission::CostKind::Cumulative);
+  auto mm = spaplan::testing::make_instance(kVehicles, kTasks, "A || B || C", mission::CostKind::Minmax);
   auto rc = bnb::tree_search(cum.problem, {}, {});
   auto rm = bnb::tree_search(mm.problem, {}, {});
   REQUIRE(rc.status == schedule::Status::Optimal);
@@ -93,7 +94,7 @@ TEST_CASE("tree search proves small optima") {
 }
 
 TEST_CASE("tree search reports infeasible synchronizations with the reason") {
-  auto f = bnb_test::make(kVehicles, kTasks, "A@v2 S (B@v1 || C@v1)");
+  auto f = spaplan::testing::make_instance(kVehicles, kTasks, "A@v2 S (B@v1 || C@v1)");
   auto r = bnb::tree_search(f.problem, {}, {});
   CHECK(r.status == schedule::Status::Infeasible);
   CHECK_FALSE(r.best);
@@ -109,7 +110,7 @@ TEST_CASE("tree search reports infeasible synchronizations with the reason") {
 TEST_CASE("synchronized starts with zero durations on one vehicle") {
   // Two zero-duration objectives at one place may start together on one
   // vehicle; enumerate agrees.
-  auto f = bnb_test::make(kVehicles, R"([{"id": "A", "position": [100, 0], "duration": 5},
+  auto f = spaplan::testing::make_instance(kVehicles, R"([{"id": "A", "position": [100, 0], "duration": 5},
                                          {"id": "Z", "position": [300, 0], "duration": 0}])",
                           "A@v2 S (Z@v1 || Z@v1)", mission::CostKind::Cumulative);
   bnb::BnbPlanner b;
@@ -123,7 +124,7 @@ TEST_CASE("synchronized starts with zero durations on one vehicle") {
 }
 
 TEST_CASE("node limit 0 returns the greedy plan; the limits give their statuses") {
-  auto f = bnb_test::parallel_points(2, 10, 7, mission::CostKind::Minmax);
+  auto f = spaplan::testing::parallel_points(2, 10, 7, mission::CostKind::Minmax);
   bnb::BnbPlanner b;
   bnb::GreedyPlanner g;
   auto rg = g.solve(f.problem, {}, {});
@@ -145,7 +146,7 @@ TEST_CASE("node limit 0 returns the greedy plan; the limits give their statuses"
   CHECK(r5.plan->lower_bound <= r5.plan->cost);
   CHECK(schedule::verify(f.problem, *r5.plan).empty());
 
-  auto big = bnb_test::parallel_points(3, 40, 3, mission::CostKind::Minmax);
+  auto big = spaplan::testing::parallel_points(3, 40, 3, mission::CostKind::Minmax);
   auto rt = b.solve(big.problem, {}, schedule::Termination::time_limit(0.2));
   REQUIRE(rt.plan);
   CHECK(rt.status == schedule::Status::TimeLimit);
@@ -160,7 +161,7 @@ TEST_CASE("node limit 0 returns the greedy plan; the limits give their statuses"
 }
 
 TEST_CASE("tree search is deterministic") {
-  auto f = bnb_test::parallel_points(3, 9, 11, mission::CostKind::Cumulative);
+  auto f = spaplan::testing::parallel_points(3, 9, 11, mission::CostKind::Cumulative);
   auto a = bnb::tree_search(f.problem, {}, {});
   auto b = bnb::tree_search(f.problem, {}, {});
   REQUIRE(a.best);
@@ -175,7 +176,7 @@ TEST_CASE("tree search is deterministic") {
 }
 
 TEST_CASE("start states, release and synchronized start") {
-  auto f = bnb_test::make(kVehicles, kTasks, "A || B", mission::CostKind::Minmax);
+  auto f = spaplan::testing::make_instance(kVehicles, kTasks, "A || B", mission::CostKind::Minmax);
   bnb::SearchOptions o;
   o.starts = {{{500, 0}, 100, true}, {{500, 0}, 50, false}};
   o.release = 200;
@@ -195,7 +196,7 @@ TEST_CASE("start states, release and synchronized start") {
 }
 
 TEST_CASE("an upper bound prunes from the start") {
-  auto f = bnb_test::parallel_points(2, 8, 5, mission::CostKind::Cumulative);
+  auto f = spaplan::testing::parallel_points(2, 8, 5, mission::CostKind::Cumulative);
   auto full = bnb::tree_search(f.problem, {}, {});
   REQUIRE(full.status == schedule::Status::Optimal);
   bnb::SearchOptions o;

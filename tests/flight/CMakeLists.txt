@@ -1,6 +1,6 @@
 find_package(pugixml REQUIRED)
 spaplan_add_test(test_flight
-  SOURCES test_flight.cpp test_amase_files.cpp
+  SOURCES test_flight.cpp
   LIBS spaplan::flight spaplan::interop spaplan::bnb pugixml::pugixml)
 
 # The command line: the thinned AMASE record of temporal-test-3 against its

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
+#include "spaplan/testing/scenarios.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/formulation/milp.hpp"
 #include "spaplan/formulation/planners.hpp"

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
+#include "spaplan/testing/scenarios.hpp"
 #include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/formulation/milp.hpp"

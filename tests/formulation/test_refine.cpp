@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/scenarios.hpp"
 #include "spaplan/formulation/refine.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"

@@ -6,7 +6,9 @@
 
 #include <cmath>
 
-#include "helpers.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
+#include "spaplan/testing/scenarios.hpp"
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/formulation/refine.hpp"
 #include "spaplan/schedule/enumerate.hpp"

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "spaplan/testing/random_specs.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -89,17 +90,7 @@ rc::Gen<Drawn> gen_drawn(const char* travel) {
     std::vector<std::vector<int>> eligible(T);
     d.tasks = "[";
     for (int t = 0; t < T; ++t) {
-      std::string elig;
-      if (*rc::gen::inRange(0, 10) < 3) {
-        for (int v = 0; v < V; ++v)
-          if (*rc::gen::arbitrary<bool>()) eligible[t].push_back(v);
-        if (eligible[t].empty()) eligible[t].push_back(*rc::gen::inRange(0, V));
-        elig = R"(, "vehicles": [)";
-        for (std::size_t i = 0; i < eligible[t].size(); ++i) elig += fmt::format(R"({}"v{}")", i ? "," : "", eligible[t][i] + 1);
-        elig += "]";
-      } else {
-        for (int v = 0; v < V; ++v) eligible[t].push_back(v);
-      }
+      const std::string elig = spaplan::testing::gen_eligibility(V, eligible[t]);
       // Durations are explicit, so that they do not change with the speed
       // in the maximum-speed reference (a short one makes a shortcut).
       const int dur = *rc::gen::inRange(0, 8) == 0 ? 0 : *rc::gen::inRange(1, 90);
@@ -139,35 +130,7 @@ rc::Gen<Drawn> gen_drawn(const char* travel) {
     d.zones += "]";
     const bool timed = *rc::gen::inRange(0, 3) == 0;
     const int N = *rc::gen::inRange(2, 6);
-    std::vector<std::string> atoms;
-    for (int i = 0; i < N; ++i) {
-      const int t = *rc::gen::inRange(0, T);
-      if (*rc::gen::inRange(0, 10) < 4) {
-        atoms.push_back(fmt::format("T{}@v{}", t, eligible[t][*rc::gen::inRange(0, static_cast<int>(eligible[t].size()))] + 1));
-      } else {
-        atoms.push_back(fmt::format("T{}", t));
-      }
-    }
-    auto window = [&](std::string s) {
-      if (!timed || *rc::gen::inRange(0, 10) >= 3) return s;
-      const int lo = *rc::gen::inRange(0, 200);
-      const int hi = lo + *rc::gen::inRange(0, 900);
-      switch (*rc::gen::inRange(0, 3)) {
-        case 0: return fmt::format("{} _[{},{}]", s, lo, hi);
-        case 1: return fmt::format("{} -[{},{}]", s, lo / 3, hi);
-        default: return fmt::format("{} within({})", s, hi);
-      }
-    };
-    std::function<std::string(int, int)> build = [&](int lo, int hi) -> std::string {
-      if (hi - lo == 1) return window(atoms[lo]);
-      const int mid = *rc::gen::inRange(lo + 1, hi);
-      const int op = *rc::gen::inRange(0, timed ? 7 : 6);
-      static const char* ops[] = {" + ", " || ", " . ", " S ", " S[", " || ", " ~ "};
-      std::string o = ops[op];
-      if (op == 4) o += fmt::format("{}] ", *rc::gen::inRange(0, 40));
-      return window("(" + build(lo, mid) + o + build(mid, hi) + ")");
-    };
-    d.spec = build(0, N);
+    d.spec = spaplan::testing::gen_term_text(spaplan::testing::gen_atoms(N, eligible), timed, 200, 40);
     d.objective = *rc::gen::element<std::string>("cumulative", "minmax");
     d.dot = *rc::gen::element<std::string>("completion", "completion", "assignment");
     return d;

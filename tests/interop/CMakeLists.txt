@@ -1,6 +1,6 @@
 find_package(pugixml REQUIRED)
 spaplan_add_test(test_interop
-  SOURCES test_import.cpp test_import_tasks.cpp test_lmcp.cpp test_routing.cpp test_lmcp_wire.cpp
+  SOURCES test_import.cpp test_import_tasks.cpp test_lmcp.cpp test_lmcp_wire.cpp test_amase_files.cpp
   LIBS spaplan::interop spaplan::bnb GeographicLib::GeographicLib pugixml::pugixml fmt::fmt)
 
 # The command line on the UxAS examples.
@@ -94,6 +94,8 @@ set_tests_properties(cli.uxas.openuxas_request_verify PROPERTIES DEPENDS cli.uxa
 # test). Its own main exits 77 without a JDK or an AMASE tree: skipped.
 add_executable(test_lmcp_java test_lmcp_java.cpp)
 target_link_libraries(test_lmcp_java PRIVATE Catch2::Catch2 spaplan_warnings spaplan::interop spaplan::bnb pugixml::pugixml)
+# The test-support headers, not its Catch2 main.
+target_include_directories(test_lmcp_java PRIVATE $<TARGET_PROPERTY:spaplan_test_support,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(test_lmcp_java PRIVATE SPAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME interop.lmcp_java COMMAND test_lmcp_java)
 set_tests_properties(interop.lmcp_java PROPERTIES SKIP_RETURN_CODE 77 LABELS amase)

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "helpers.hpp"
+#include "spaplan/testing/uxas.hpp"
 #include "spaplan/interop/geodesy.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "helpers.hpp"
+#include "spaplan/testing/uxas.hpp"
 #include "spaplan/interop/geodesy.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"

@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "helpers.hpp"
+#include "spaplan/testing/uxas.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/interop/lmcp.hpp"
 #include "spaplan/interop/uxas.hpp"

@@ -12,8 +12,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "helpers.hpp"
-#include "lmcp_compare.hpp"
+#include "spaplan/testing/uxas.hpp"
+#include "spaplan/testing/lmcp_compare.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/interop/lmcp.hpp"
 #include "spaplan/interop/lmcp_wire.hpp"

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "helpers.hpp"
-#include "lmcp_compare.hpp"
+#include "spaplan/testing/uxas.hpp"
+#include "spaplan/testing/lmcp_compare.hpp"
 #include "spaplan/interop/lmcp_wire.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/scenario.hpp"

@@ -1,5 +1,5 @@
 # Runs line LINE (0-based) of tests/bad-inputs/cases.txt (see its header)
-# through tests/app/check_cli.cmake.
+# through tests/support/check_cli.cmake.
 #   cmake -DEXE=spaplan -DMANIFEST=cases.txt -DLINE=n -DSRC=tests/bad-inputs -DGEN=dir -P run_case.cmake
 # The manifest is scanned as a string, not as a CMake list: messages hold
 # ';' and unbalanced '[', which CMake lists do not survive.
@@ -43,4 +43,4 @@ endif()
 if(NOT line STREQUAL "*")
   set(ERR "${line}")
 endif()
-include(${CMAKE_CURRENT_LIST_DIR}/../app/check_cli.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../support/check_cli.cmake)

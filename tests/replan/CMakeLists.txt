@@ -8,21 +8,10 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${WORK})
 
-# replan_cli_test(NAME EXIT code ARGS ... [ERR first-line] [ERR_REGEX re] [OUT_REGEX re] [DEPENDS test])
-# (the checker of tests/app, run in this folder's work directory)
+# replan_cli_test(NAME EXIT code ARGS ... [ERR first-line] [ERR_REGEX re] [OUT_REGEX re] [DEPENDS test]),
+# test cli.replan.NAME, run in this folder's work directory.
 function(replan_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;ERR;ERR_REGEX;OUT_REGEX;DEPENDS" "ARGS" ${ARGN})
-  list(JOIN T_ARGS "@@" joined)
-  set(defs -DEXE=$<TARGET_FILE:spaplan> "-DARGS=${joined}" -DEXIT=${T_EXIT} -DWORKDIR=${WORK})
-  foreach(k ERR ERR_REGEX OUT_REGEX)
-    if(DEFINED T_${k})
-      list(APPEND defs "-D${k}=${T_${k}}")
-    endif()
-  endforeach()
-  add_test(NAME cli.replan.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/app/check_cli.cmake)
-  if(DEFINED T_DEPENDS)
-    set_tests_properties(cli.replan.${name} PROPERTIES DEPENDS cli.replan.${T_DEPENDS})
-  endif()
+  spaplan_check_cli(${name} PREFIX cli.replan WORKDIR ${WORK} ${ARGN})
 endfunction()
 
 # The plans being flown.

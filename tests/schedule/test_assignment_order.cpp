@@ -10,7 +10,7 @@
 #include <functional>
 #include <set>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
@@ -42,8 +42,8 @@ schedule::ScheduledObjective at(const std::string& task, const std::string& vehi
 }
 
 // The first example of the issue: v1 near t1 and t3, v2 near t2.
-testing::Fixture three_tasks() {
-  return testing::make_fixture(
+testing::Instance three_tasks() {
+  return testing::make_instance(
       R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 1000], "speed": 10}])",
       R"([{"id": "t1", "position": [200, 0], "duration": 0}, {"id": "t2", "position": [0, 1100], "duration": 0},
           {"id": "t3", "position": [100, 0], "duration": 0}])",
@@ -83,7 +83,7 @@ TEST_CASE("assignment order: t1 . t2 . t3 orders t1 before t3 on one vehicle (is
 }
 
 TEST_CASE("assignment order: (a . b) || (c . d) forbids the cycle d < a < b < c < d (issue 15)") {
-  auto f = testing::make_fixture(
+  auto f = testing::make_instance(
       R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 0], "speed": 10}])",
       R"([{"id": "a", "position": [0, 0], "duration": 0}, {"id": "b", "position": [0, 0], "duration": 0},
           {"id": "c", "position": [0, 0], "duration": 0}, {"id": "d", "position": [0, 0], "duration": 0}])",
@@ -110,7 +110,7 @@ TEST_CASE("assignment order: (a . b) || (c . d) forbids the cycle d < a < b < c 
 TEST_CASE("assignment order: the joint step after S is one step of the sequence") {
   // x S ((i1 . w) || i2): v1 flies w before i2, v2 flies i1. The global
   // sequence would need i1 < w < i2, but i1 and i2 are one joint step.
-  auto f = testing::make_fixture(
+  auto f = testing::make_instance(
       R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [0, 0], "speed": 10}])",
       R"([{"id": "x", "position": [0, 0], "duration": 0}, {"id": "i1", "position": [0, 0], "duration": 0},
           {"id": "w", "position": [0, 0], "duration": 0}, {"id": "i2", "position": [0, 0], "duration": 0}])",
@@ -295,7 +295,7 @@ TEST_CASE("assignment order: verify and the timing agree with a direct search fo
       vehicles += fmt::format(R"({}{{"id": "v{}", "position": [0, 0], "speed": 10}})", v ? "," : "", v + 1);
     for (int i = 0; i < next; ++i)
       tasks += fmt::format(R"({}{{"id": "T{}", "position": [0, 0], "duration": 0}})", i ? "," : "", i);
-    auto f = testing::make_fixture(vehicles + "]", tasks + "]", spec, mission::CostKind::Minmax,
+    auto f = testing::make_instance(vehicles + "]", tasks + "]", spec, mission::CostKind::Minmax,
                                    mission::DotSemantics::Assignment);
     const auto& p = f.problem;
     RC_LOG() << spec << "\n";

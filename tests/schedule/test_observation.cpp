@@ -5,7 +5,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -36,7 +36,7 @@ TEST_CASE("order checks accept exactly when every observation is a trace") {
     for (int i = 0; i < next; ++i)
       tasks += (i ? "," : "") + std::string(R"({"id": "T)") + std::to_string(i) + R"(", "position": [0, 0]})";
     tasks += "]";
-    auto f = testing::make_fixture(R"([{"id": "v1", "position": [0, 0], "speed": 10}])", tasks, spec);
+    auto f = testing::make_instance(R"([{"id": "v1", "position": [0, 0], "speed": 10}])", tasks, spec);
     // A random selection (sometimes not a valid resolution) and random
     // intervals with positive durations on a coarse grid, so that ties and
     // overlaps are frequent.

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/timing.hpp"
 
 using namespace spaplan;
@@ -16,7 +16,7 @@ const char* kTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
 }  // namespace
 
 TEST_CASE("earliest timing of a completion sequence waits for the other vehicle") {
-  auto f = testing::make_fixture(kTwoVehicles, kTasks, "A@v1 . B@v2");
+  auto f = testing::make_instance(kTwoVehicles, kTasks, "A@v1 . B@v2");
   Assignment a{{{{0, 0}}, {{1, 0}}}};
   auto t = earliest_timing(f.problem, a);
   REQUIRE(t.feasible);
@@ -29,7 +29,7 @@ TEST_CASE("earliest timing of a completion sequence waits for the other vehicle"
 }
 
 TEST_CASE("assignment semantics of `.` does not tie different vehicles") {
-  auto f = testing::make_fixture(kTwoVehicles, kTasks, "A@v1 . B@v2", mission::CostKind::Cumulative,
+  auto f = testing::make_instance(kTwoVehicles, kTasks, "A@v1 . B@v2", mission::CostKind::Cumulative,
                                  mission::DotSemantics::Assignment);
   auto t = earliest_timing(f.problem, Assignment{{{{0, 0}}, {{1, 0}}}});
   REQUIRE(t.feasible);
@@ -37,7 +37,7 @@ TEST_CASE("assignment semantics of `.` does not tie different vehicles") {
 }
 
 TEST_CASE("S synchronizes the first objectives after it and applies its delay") {
-  auto f = testing::make_fixture(kTwoVehicles, kTasks, "A@v1 S[4] (C@v1 || B@v2)");
+  auto f = testing::make_instance(kTwoVehicles, kTasks, "A@v1 S[4] (C@v1 || B@v2)");
   // Atoms: A@v1 = 0, C@v1 = 1, B@v2 = 2.
   auto t = earliest_timing(f.problem, Assignment{{{{0, 0}, {1, 0}}, {{2, 0}}}});
   REQUIRE(t.feasible);
@@ -50,7 +50,7 @@ TEST_CASE("S synchronizes the first objectives after it and applies its delay") 
 }
 
 TEST_CASE("two synchronized objectives of one vehicle are infeasible and explained") {
-  auto f = testing::make_fixture(kTwoVehicles, kTasks, "A@v2 S (B@v1 || C@v1)");
+  auto f = testing::make_instance(kTwoVehicles, kTasks, "A@v2 S (B@v1 || C@v1)");
   auto t = earliest_timing(f.problem, Assignment{{{{1, 0}, {2, 0}}, {{0, 0}}}});
   REQUIRE_FALSE(t.feasible);
   CHECK_THAT(t.reason, Catch::Contains("must start at the same instant but are both flown by v1"));
@@ -63,7 +63,7 @@ TEST_CASE("cost functions") {
 }
 
 TEST_CASE("selection errors name the alternative") {
-  auto f = testing::make_fixture(kTwoVehicles, kTasks, "(A@v1 + C@v1) || B@v2");
+  auto f = testing::make_instance(kTwoVehicles, kTasks, "(A@v1 + C@v1) || B@v2");
   CHECK(schedule::selection_errors(f.problem, {true, false, true}).empty());
   CHECK(schedule::selection_errors(f.problem, {false, true, true}).empty());
   auto both = schedule::selection_errors(f.problem, {true, true, true});

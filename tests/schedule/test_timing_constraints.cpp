@@ -2,7 +2,7 @@
 // infeasibility explanations, the verifier's checks and enumerate.
 #include <catch2/catch.hpp>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
@@ -22,8 +22,8 @@ const char* kTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
                          {"id": "C", "position": [300, 0], "duration": 3},
                          {"id": "F", "position": [0, 1100], "duration": 7}])";
 
-testing::Fixture fx(const std::string& spec, mission::CostKind cost = mission::CostKind::Cumulative) {
-  return testing::make_fixture(kVehicles, kTasks, spec, cost);
+testing::Instance fx(const std::string& spec, mission::CostKind cost = mission::CostKind::Cumulative) {
+  return testing::make_instance(kVehicles, kTasks, spec, cost);
 }
 }  // namespace
 

@@ -4,15 +4,15 @@
 #include <chrono>
 #include <string>
 
-#include "helpers.hpp"
+#include "spaplan/testing/terms.hpp"
 #include "spaplan/spec/parser.hpp"
 
 using namespace spaplan::spec;
-using spec_test::atom;
-using spec_test::node;
-using spec_test::numbered;
-using spec_test::shape;
-using spec_test::windowed;
+using spaplan::testing::atom;
+using spaplan::testing::node;
+using spaplan::testing::numbered;
+using spaplan::testing::shape;
+using spaplan::testing::windowed;
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -74,8 +74,8 @@ TEST_CASE("paper example with S", "[parser]") {
 TEST_CASE("precedence and associativity", "[parser]") {
   CHECK(shape(parse("a S b + c || d . e")) == "Sync[0](a#0,Alt(b#1,Par(c#2,Seq(d#3,e#4))))");
   CHECK(shape(parse("a . b || c + d S e")) == "Sync[0](Alt(Par(Seq(a#0,b#1),c#2),d#3),e#4)");
-  CHECK(shape(parse("a . b ~ c")) == "After(Seq(a#0,b#1),c#2)");
-  CHECK(shape(parse("a ~ b . c")) == "Seq(After(a#0,b#1),c#2)");
+  CHECK(shape(parse("a . b ~ c")) == "StartAfter(Seq(a#0,b#1),c#2)");
+  CHECK(shape(parse("a ~ b . c")) == "Seq(StartAfter(a#0,b#1),c#2)");
   CHECK(shape(parse("(a S b) . c")) == "Seq(Sync[0](a#0,b#1),c#2)");
   CHECK(shape(parse("a || (b + c)")) == "Par(a#0,Alt(b#1,c#2))");
   CHECK(shape(parse("((a))")) == "a#0");
@@ -96,11 +96,11 @@ TEST_CASE("n-ary flattening", "[parser]") {
   CHECK(shape(parse("(a . b) _[0,5] . c")) == "Seq(Seq(a#0,b#1){_0,5},c#2)");
   CHECK(shape(parse("a . (b . c) -[1,2]")) == "Seq(a#0,Seq(b#1,c#2){-1,2})");
   // StartAfter: only the left operand is spliced.
-  CHECK(shape(parse("a ~ b ~ c")) == "After(a#0,b#1,c#2)");
-  CHECK(shape(parse("(a ~ b) ~ c")) == "After(a#0,b#1,c#2)");
-  CHECK(shape(parse("a ~ (b ~ c)")) == "After(a#0,After(b#1,c#2))");
+  CHECK(shape(parse("a ~ b ~ c")) == "StartAfter(a#0,b#1,c#2)");
+  CHECK(shape(parse("(a ~ b) ~ c")) == "StartAfter(a#0,b#1,c#2)");
+  CHECK(shape(parse("a ~ (b ~ c)")) == "StartAfter(a#0,StartAfter(b#1,c#2))");
   // Different operators at the same level do not mix.
-  CHECK(shape(parse("a . b ~ c . d")) == "Seq(After(Seq(a#0,b#1),c#2),d#3)");
+  CHECK(shape(parse("a . b ~ c . d")) == "Seq(StartAfter(Seq(a#0,b#1),c#2),d#3)");
 }
 
 TEST_CASE("identifiers", "[parser]") {
@@ -159,8 +159,8 @@ TEST_CASE("UxAS prefix syntax", "[parser][uxas]") {
   CHECK(shape(parse("|(.(p1 +(p3 p5)) .(p2 p4 p6))")) == "Par(Seq(1#0,Alt(3#1,5#2)),Seq(2#3,4#4,6#5))");
   CHECK(shape(parse("|(p1 p3 p2)")) == "Par(1#0,3#1,2#2)");
   CHECK(shape(parse(".(.(p1 p3) p2)")) == "Seq(1#0,3#1,2#2)");
-  CHECK(shape(parse("~(p1 ~(p2 p3))")) == "After(1#0,After(2#1,3#2))");
-  CHECK(shape(parse("~(~(p1 p2) p3)")) == "After(1#0,2#1,3#2)");
+  CHECK(shape(parse("~(p1 ~(p2 p3))")) == "StartAfter(1#0,StartAfter(2#1,3#2))");
+  CHECK(shape(parse("~(~(p1 p2) p3)")) == "StartAfter(1#0,2#1,3#2)");
   CHECK(shape(parse("|(p1 |(p2 p3)_[400000,4500000])")) == "Par(1#0,Par(2#1,3#2){_400,4500})");
   CHECK(shape(parse(".(p1000 p5010)S.(p1001 p1003)")) == "Sync[0](Seq(1000#0,5010#1),Seq(1001#2,1003#3))");
   // Single operands, S delays, windows in milliseconds, S inside operands.

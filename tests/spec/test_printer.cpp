@@ -5,14 +5,14 @@
 
 #include <string>
 
-#include "helpers.hpp"
+#include "spaplan/testing/terms.hpp"
 #include "spaplan/spec/parser.hpp"
 
 using namespace spaplan::spec;
-using spec_test::atom;
-using spec_test::node;
-using spec_test::numbered;
-using spec_test::windowed;
+using spaplan::testing::atom;
+using spaplan::testing::node;
+using spaplan::testing::numbered;
+using spaplan::testing::windowed;
 
 namespace {
 std::string reprint(const std::string& s, Syntax syntax = Syntax::Auto) { return print(parse(s, syntax)); }
@@ -116,7 +116,7 @@ TEST_CASE("printing hand-built terms", "[printer]") {
 
 TEST_CASE("round trip: parse(print(t)) == t for random terms", "[printer][property]") {
   rc::prop("random canonical terms", [] {
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 25));
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 25));
     std::string s = print(t);
     RC_LOG() << s << "\n";
     Term back = parse(s);
@@ -124,14 +124,14 @@ TEST_CASE("round trip: parse(print(t)) == t for random terms", "[printer][proper
     RC_ASSERT(print(back) == s);  // printing is canonical
   });
   rc::prop("random UxAS-named terms", [] {
-    spec_test::GenOptions o;
+    spaplan::testing::GenOptions o;
     o.uxas_names = true;
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 12), o);
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 12), o);
     Term back = parse(print(t));
     RC_ASSERT(back == t);
   });
   rc::prop("printed then re-parsed text is whitespace-insensitive", [] {
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 12));
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 12));
     std::string s = print(t);
     std::string spaced;
     for (char c : s) {

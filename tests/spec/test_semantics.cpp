@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "helpers.hpp"
+#include "spaplan/testing/terms.hpp"
 #include "spaplan/spec/parser.hpp"
 #include "spaplan/spec/semantics.hpp"
 
 using namespace spaplan::spec;
-using spec_test::shape;
+using spaplan::testing::shape;
 // Note: call spaplan::spec::apply qualified; with a std::optional argument an
 // unqualified apply(...) finds std::apply by ADL.
 
@@ -353,7 +353,7 @@ TEST_CASE("1 MB sequence: one step", "[semantics][limits]") {
 
 TEST_CASE("traces equal linearizations of the precedence order", "[semantics][property]") {
   rc::prop("small random terms", [] {
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 7));
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 7));
     RC_PRE(atom_count(t) <= 7);
     RC_LOG() << print(t) << "\n";
     Traces got = traces_of(t);
@@ -362,7 +362,7 @@ TEST_CASE("traces equal linearizations of the precedence order", "[semantics][pr
     for (const Trace& tr : want) RC_ASSERT(is_trace(t, tr));
   });
   rc::prop("random sequences of atoms", [] {
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 7));
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 7));
     RC_PRE(atom_count(t) <= 7);
     Traces want = reference_traces(t);
     int n = atom_count(t);
@@ -374,7 +374,7 @@ TEST_CASE("traces equal linearizations of the precedence order", "[semantics][pr
     RC_ASSERT(is_partial_trace(t, seq) == prefix);
   });
   rc::prop("joint-move runs are traces", [] {
-    Term t = spec_test::random_canonical(*rc::gen::inRange(1, 7));
+    Term t = spaplan::testing::random_canonical(*rc::gen::inRange(1, 7));
     RC_PRE(atom_count(t) <= 7);
     std::vector<Trace> runs;
     Trace prefix;

@@ -62,6 +62,9 @@ struct Term {
   friend bool operator==(const Term& a, const Term& b);
 };
 
+// The operator's name as print_tree writes it ("Atom", "Alt", ..., "StartAfter").
+const char* op_name(Op op);
+
 // Objective label "TASK@VEHICLE" or "TASK".
 std::string label(const Term& atom);
 

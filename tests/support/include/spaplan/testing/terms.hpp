@@ -1,5 +1,5 @@
-// Helpers shared by the spec tests: building terms by hand, a compact shape
-// string, and random term generators for rapidcheck properties.
+// SPA terms for the tests: building terms by hand, a compact shape string,
+// and random term generators for rapidcheck properties.
 #pragma once
 
 #include <rapidcheck.h>
@@ -21,11 +21,11 @@ namespace spaplan::spec {
 inline std::ostream& operator<<(std::ostream& os, const Term& t) { return os << print_tree(t); }
 }  // namespace spaplan::spec
 
-namespace spec_test {
+namespace spaplan::testing {
 
-using spaplan::spec::Op;
-using spaplan::spec::Term;
-using spaplan::spec::Window;
+using spec::Op;
+using spec::Term;
+using spec::Window;
 
 inline Term atom(std::string task, std::optional<std::string> vehicle = std::nullopt) {
   Term t;
@@ -63,32 +63,14 @@ inline Term numbered(Term t) {
   return t;
 }
 
-inline const char* op_name(Op op) {
-  switch (op) {
-    case Op::Atom:
-      return "Atom";
-    case Op::Alt:
-      return "Alt";
-    case Op::Par:
-      return "Par";
-    case Op::Seq:
-      return "Seq";
-    case Op::Sync:
-      return "Sync";
-    case Op::StartAfter:
-      return "After";
-  }
-  return "?";
-}
-
 // Compact structure: Seq(Par(Alt(A@v1#0,A@v2#1),B@v3#2),...); windows as
 // `{_0,300}`, Sync delays as `Sync[0,5](...)`, pending blocks marked `*`.
 inline std::string shape(const Term& t) {
   std::string s;
   if (t.is_atom()) {
-    s = fmt::format("{}#{}", spaplan::spec::label(t), t.atom);
+    s = fmt::format("{}#{}", spec::label(t), t.atom);
   } else {
-    s = op_name(t.op);
+    s = spec::op_name(t.op);
     if (t.op == Op::Sync) {
       s += "[";
       for (std::size_t i = 0; i < t.delays.size(); ++i) s += (i ? "," : "") + fmt::format("{}", t.delays[i]);
@@ -194,4 +176,4 @@ inline Term random_term(int budget, const GenOptions& o = {}) {
 // A random term in the parser's canonical shape (flattened, numbered).
 inline Term random_canonical(int budget, const GenOptions& o = {}) { return numbered(normalized(random_term(budget, o))); }
 
-}  // namespace spec_test
+}  // namespace spaplan::testing

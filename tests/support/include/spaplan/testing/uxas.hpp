@@ -1,5 +1,5 @@
-// Shared bits of the interop tests: paths of the UxAS examples and scratch
-// folders built from them.
+// The UxAS examples in scenarios/uxas/ (paths, which ones the planners
+// solve) and scratch folders built from them.
 #pragma once
 
 #include <atomic>
@@ -35,7 +35,7 @@ class TempDir {
   TempDir() {
     static std::atomic<int> counter{0};
     path_ = std::filesystem::temp_directory_path() /
-            ("spaplan-interop-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("spaplan-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "helpers.hpp"
+#include "spaplan/testing/uxas.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"

@@ -1,0 +1,37 @@
+// The scenarios shipped in scenarios/ (JSON files and UxAS folders), loaded
+// as the command line loads them: a test including this header links
+// spaplan_app_lib.
+#pragma once
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common.hpp"  // app::load_scenario (JSON files and UxAS folders)
+
+namespace spaplan::testing {
+
+inline std::string source_dir() { return SPAPLAN_SOURCE_DIR; }
+
+inline mission::Scenario load(const std::string& relative) { return app::load_scenario(source_dir() + "/" + relative); }
+
+// Every scenario under scenarios/: JSON files and folders of UxAS messages.
+inline std::vector<std::string> scenario_paths() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  const fs::path root = fs::path(source_dir()) / "scenarios";
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path().string());
+    if (e.is_directory()) {
+      bool has_xml = false;
+      for (const auto& f : fs::directory_iterator(e.path()))
+        if (f.path().extension() == ".xml") has_xml = true;
+      if (has_xml) out.push_back(e.path().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace spaplan::testing
