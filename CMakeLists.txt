@@ -49,6 +49,10 @@ if(SPAPLAN_SANITIZE)
   # aborts the process, so the test fails), nor is ASan (never is).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Line tables are all a sanitizer report needs (functions and lines in its
+  # stack traces): -g1 in place of -g saves a quarter of this build's compile
+  # time and changes no code (docs/reliability.md, "CI time").
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
   # ctest reads this script before running any test and sets the sanitizer
   # options in its environment (unless already set): leak checking with the
   # documented third-party suppressions, stack traces, halt on UB.
@@ -56,6 +60,17 @@ if(SPAPLAN_SANITIZE)
   configure_file(${PROJECT_SOURCE_DIR}/tests/reliability/sanitizer_env.cmake.in ${SPAPLAN_SANITIZER_ENV} @ONLY)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${SPAPLAN_SANITIZER_ENV})
 endif()
+
+# spaplan_add_library(NAME SOURCES...): the library of folder NAME/, target
+# spaplan_NAME (alias spaplan::NAME), public headers in NAME/include,
+# compiled with our warnings. Its dependencies are the folder's own lines.
+function(spaplan_add_library name)
+  add_library(spaplan_${name} ${ARGN})
+  add_library(spaplan::${name} ALIAS spaplan_${name})
+  target_include_directories(spaplan_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(spaplan_${name} PRIVATE spaplan_warnings)
+endfunction()
 
 add_subdirectory(spec)
 add_subdirectory(mission)

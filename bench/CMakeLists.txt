@@ -1,14 +1,12 @@
 # bench/: the benchmark runner and instance generator (library spaplan_bench,
 # always built: `spaplan bench` and `spaplan generate` use it), and the Google
 # Benchmark micro-benchmarks (only with -DSPAPLAN_BUILD_BENCH=ON).
-add_library(spaplan_bench
+spaplan_add_library(bench
   src/generator.cpp
   src/runner.cpp
   src/report.cpp
 )
-add_library(spaplan::bench ALIAS spaplan_bench)
-target_include_directories(spaplan_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE spaplan_warnings fmt::fmt)
+target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE fmt::fmt)
 
 if(SPAPLAN_BUILD_BENCH)
   # Google Benchmark targets (configure with -DSPAPLAN_BUILD_BENCH=ON).

@@ -20,7 +20,7 @@ endif()
 # The tests check coordinates against GeographicLib directly.
 set_target_properties(GeographicLib::GeographicLib PROPERTIES IMPORTED_GLOBAL TRUE)
 
-add_library(spaplan_interop
+spaplan_add_library(interop
   src/geodesy.cpp
   src/xml_util.cpp
   src/planar.cpp
@@ -36,8 +36,6 @@ add_library(spaplan_interop
   src/lmcp_binary.cpp
   src/lmcp_frame.cpp
 )
-add_library(spaplan::interop ALIAS spaplan_interop)
-target_include_directories(spaplan_interop PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(spaplan_interop
   PUBLIC spaplan::schedule spaplan::mission spaplan::spec
-  PRIVATE spaplan_warnings fmt::fmt pugixml::pugixml GeographicLib::GeographicLib)
+  PRIVATE fmt::fmt pugixml::pugixml GeographicLib::GeographicLib)

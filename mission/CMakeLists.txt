@@ -1,15 +1,13 @@
 # mission: vehicles, tasks, geometry and the scenario file format.
-add_library(spaplan_mission
+spaplan_add_library(mission
   src/scenario.cpp
   src/mission.cpp
   src/geometry.cpp
   src/routing.cpp
   src/dubins_point.cpp
 )
-add_library(spaplan::mission ALIAS spaplan_mission)
-target_include_directories(spaplan_mission PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # json_input.hpp, a public header, uses fmt and nlohmann/json.
-target_link_libraries(spaplan_mission PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE spaplan_warnings)
+target_link_libraries(spaplan_mission PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
 
 # Keep-out routing: Boost.Geometry (buffers, intersection tests) and
 # Boost.Graph (Dijkstra), header-only.

@@ -7,7 +7,7 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
 
-add_library(spaplan_solvers
+spaplan_add_library(solvers
   src/common.cpp
   src/milp_model.cpp
   src/nlp.cpp
@@ -18,8 +18,6 @@ add_library(spaplan_solvers
   src/ipopt.cpp
   src/nlopt.cpp
 )
-add_library(spaplan::solvers ALIAS spaplan_solvers)
-target_include_directories(spaplan_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # Imported targets carry their include directories as SYSTEM, which keeps the
 # backends' own warnings out of our -Werror build.
-target_link_libraries(spaplan_solvers PRIVATE spaplan_warnings PkgConfig::CBC PkgConfig::IPOPT NLopt::nlopt)
+target_link_libraries(spaplan_solvers PRIVATE PkgConfig::CBC PkgConfig::IPOPT NLopt::nlopt)
