@@ -37,16 +37,21 @@ Attrs halo(Attrs a) {
   a.push_back({"paint-order", "stroke"});
   return a;
 }
+// Where things go: the time axis (from the mission start, or an earlier
+// vehicle start, to the last end, ending on a tick) and the plot's boxes.
+struct Frame {
+  double t0 = 0, t1 = 0;
+  bool minutes = false;  // tick labels in minutes
+  double unit = 1, step = 1;
+  double rh = 0;  // row height
+  double x0 = 0, plot_w = 0, rows_y = 0, rows_h = 0, axis_y = 0, height = 0;
+  double X(double t) const { return x0 + (t - t0) / (t1 - t0) * plot_w; }
+};
 
-}  // namespace
-
-std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan, const GanttOptions& o) {
-  const auto& m = p.m();
-  const auto& sc = m.scenario();
+Frame make_frame(const mission::Mission& m, const schedule::Plan& plan, const GanttOptions& o) {
+  Frame f;
   const int nveh = static_cast<int>(plan.vehicles.size());
-  const double rh = std::max(o.row_height, 20.0);
-
-  // --- time range: from the mission start (or an earlier vehicle start) to the last end
+  f.rh = std::max(o.row_height, 20.0);
   double t0 = 0, t1 = 0;
   for (const auto& vp : plan.vehicles) {
     int v = m.vehicle_index(vp.id);
@@ -63,14 +68,23 @@ std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan,
   t1 = std::ceil(t1 / unit / step - 1e-9) * step * unit;  // end the axis on a tick
   t0 = std::floor(t0 / unit / step + 1e-9) * step * unit;
 
-  const double x0 = kMargin + kLabelW;
-  const double plot_w = std::max(200.0, o.width - x0 - kMargin - 10);
-  const double rows_y = kTitleH + kSyncH;
-  const double rows_h = rh * nveh;
-  const double height = rows_y + rows_h + kAxisH + kLegendH + kMargin;
-  auto X = [&](double t) { return x0 + (t - t0) / (t1 - t0) * plot_w; };
+  f.t0 = t0;
+  f.t1 = t1;
+  f.minutes = minutes;
+  f.unit = unit;
+  f.step = step;
+  f.x0 = kMargin + kLabelW;
+  f.plot_w = std::max(200.0, o.width - f.x0 - kMargin - 10);
+  f.rows_y = kTitleH + kSyncH;
+  f.rows_h = f.rh * nveh;
+  f.axis_y = f.rows_y + f.rows_h;
+  f.height = f.rows_y + f.rows_h + kAxisH + kLegendH + kMargin;
+  return f;
+}
 
-  detail::SvgWriter w(o.width, height);
+// The hatch pattern of loiter bars, the background and the two title lines.
+void draw_header(detail::SvgWriter& w, const mission::Scenario& sc, const schedule::Plan& plan, const GanttOptions& o,
+                 const Frame& f) {
   w.raw(
       "  <defs>\n"
       "    <pattern id=\"loiter-hatch\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\" "
@@ -79,16 +93,21 @@ std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan,
       "      <line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#555555\" stroke-width=\"2\"/>\n"
       "    </pattern>\n"
       "  </defs>\n");
-  w.leaf("rect", {{"x", "0"}, {"y", "0"}, {"width", num(o.width)}, {"height", num(height)}, {"fill", "#FFFFFF"}});
+  w.leaf("rect", {{"x", "0"}, {"y", "0"}, {"width", num(o.width)}, {"height", num(f.height)}, {"fill", "#FFFFFF"}});
   w.text(fmt::format("{}: {} cost {:.2f}", sc.name.empty() ? plan.scenario : sc.name,
                      mission::to_string(plan.objective), plan.cost),
          {{"class", "title"}, {"x", num(kMargin)}, {"y", "24"}, {"font-size", "18"}, {"font-weight", "bold"}});
   w.text(fmt::format("method {}, objective {}, status {}, lower bound {:.2f}", plan.method,
                      mission::to_string(plan.objective), schedule::to_string(plan.status), plan.lower_bound),
          {{"class", "subtitle"}, {"x", num(kMargin)}, {"y", "44"}, {"font-size", "13"}});
+}
 
-  // --- grid and axis
-  const double axis_y = rows_y + rows_h;
+// Row stripes, grid lines, ticks and the axis with its label.
+void draw_axis(detail::SvgWriter& w, const Frame& f, int nveh) {
+  const double t0 = f.t0, t1 = f.t1, unit = f.unit, step = f.step, x0 = f.x0, plot_w = f.plot_w, rows_y = f.rows_y,
+               rh = f.rh, axis_y = f.axis_y;
+  const bool minutes = f.minutes;
+  auto X = [&](double t) { return f.X(t); };
   w.open("g", {{"id", "axis"}, {"font-size", "11"}});
   for (int r = 0; r < nveh; ++r)
     w.leaf("rect", {{"x", num(x0)},
@@ -120,8 +139,13 @@ std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan,
   w.text(minutes ? "time (min)" : "time (s)",
          {{"x", num(x0 + plot_w / 2)}, {"y", num(axis_y + 33)}, {"text-anchor", "middle"}, {"font-size", "12"}});
   w.close();
+}
 
-  // --- one row per vehicle
+// One row per vehicle: travel, loiter and task bars with their labels.
+void draw_rows(detail::SvgWriter& w, const mission::Mission& m, const schedule::Plan& plan, const Frame& f) {
+  const int nveh = static_cast<int>(plan.vehicles.size());
+  const double rows_y = f.rows_y, rh = f.rh;
+  auto X = [&](double t) { return f.X(t); };
   w.open("g", {{"id", "rows"}});
   for (int r = 0; r < nveh; ++r) {
     const auto& vp = plan.vehicles[r];
@@ -183,11 +207,14 @@ std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan,
     w.close();
   }
   w.close();
+}
 
-  // --- synchronized instants
+// Synchronized instants: dashed lines marked "S".
+void draw_sync(detail::SvgWriter& w, const schedule::Problem& p, const schedule::Plan& plan, const Frame& f) {
+  const double rows_y = f.rows_y, axis_y = f.axis_y;
   w.open("g", {{"id", "sync"}});
   for (const auto& si : sync_instants(p, plan)) {
-    const double x = X(si.time);
+    const double x = f.X(si.time);
     w.leaf("line", {{"class", "sync"},
                     {"x1", num(x)},
                     {"y1", num(rows_y - 4)},
@@ -204,47 +231,60 @@ std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan,
                  {"text-anchor", "middle"}});
   }
   w.close();
+}
 
-  // --- legend under the axis
-  {
-    const double y = axis_y + kAxisH + 14;
-    double x = x0;
-    w.open("g", {{"id", "legend"}, {"font-size", "12"}});
-    w.leaf("rect", {{"x", num(x)},
-                    {"y", num(y - 7)},
-                    {"width", "28"},
-                    {"height", "6"},
-                    {"fill", "#777777"},
-                    {"fill-opacity", "0.5"}});
-    w.text("travel", {{"x", num(x + 34)}, {"y", num(y)}});
-    x += 100;
-    w.leaf("rect", {{"x", num(x)},
-                    {"y", num(y - 11)},
-                    {"width", "28"},
-                    {"height", "14"},
-                    {"fill", "url(#loiter-hatch)"},
-                    {"stroke", "#555555"}});
-    w.text("loiter", {{"x", num(x + 34)}, {"y", num(y)}});
-    x += 100;
-    w.leaf("rect", {{"x", num(x)},
-                    {"y", num(y - 13)},
-                    {"width", "28"},
-                    {"height", "18"},
-                    {"fill", "#777777"},
-                    {"stroke", "#000000"},
-                    {"stroke-width", "0.6"}});
-    w.text("task", {{"x", num(x + 34)}, {"y", num(y)}});
-    x += 100;
-    w.leaf("line", {{"x1", num(x + 14)},
-                    {"y1", num(y - 14)},
-                    {"x2", num(x + 14)},
-                    {"y2", num(y + 4)},
-                    {"stroke", "#000000"},
-                    {"stroke-width", "1.4"},
-                    {"stroke-dasharray", "6 4"}});
-    w.text("S: synchronized start", {{"x", num(x + 34)}, {"y", num(y)}});
-    w.close();
-  }
+// The legend under the axis.
+void draw_legend(detail::SvgWriter& w, const Frame& f) {
+  const double y = f.axis_y + kAxisH + 14;
+  double x = f.x0;
+  w.open("g", {{"id", "legend"}, {"font-size", "12"}});
+  w.leaf("rect", {{"x", num(x)},
+                  {"y", num(y - 7)},
+                  {"width", "28"},
+                  {"height", "6"},
+                  {"fill", "#777777"},
+                  {"fill-opacity", "0.5"}});
+  w.text("travel", {{"x", num(x + 34)}, {"y", num(y)}});
+  x += 100;
+  w.leaf("rect", {{"x", num(x)},
+                  {"y", num(y - 11)},
+                  {"width", "28"},
+                  {"height", "14"},
+                  {"fill", "url(#loiter-hatch)"},
+                  {"stroke", "#555555"}});
+  w.text("loiter", {{"x", num(x + 34)}, {"y", num(y)}});
+  x += 100;
+  w.leaf("rect", {{"x", num(x)},
+                  {"y", num(y - 13)},
+                  {"width", "28"},
+                  {"height", "18"},
+                  {"fill", "#777777"},
+                  {"stroke", "#000000"},
+                  {"stroke-width", "0.6"}});
+  w.text("task", {{"x", num(x + 34)}, {"y", num(y)}});
+  x += 100;
+  w.leaf("line", {{"x1", num(x + 14)},
+                  {"y1", num(y - 14)},
+                  {"x2", num(x + 14)},
+                  {"y2", num(y + 4)},
+                  {"stroke", "#000000"},
+                  {"stroke-width", "1.4"},
+                  {"stroke-dasharray", "6 4"}});
+  w.text("S: synchronized start", {{"x", num(x + 34)}, {"y", num(y)}});
+  w.close();
+}
+
+}  // namespace
+
+std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan, const GanttOptions& o) {
+  const auto& m = p.m();
+  const Frame f = make_frame(m, plan, o);
+  detail::SvgWriter w(o.width, f.height);
+  draw_header(w, m.scenario(), plan, o, f);
+  draw_axis(w, f, static_cast<int>(plan.vehicles.size()));
+  draw_rows(w, m, plan, f);
+  draw_sync(w, p, plan, f);
+  draw_legend(w, f);
   return w.finish();
 }
 
