@@ -167,33 +167,54 @@ std::string md_cell(std::string s) {
   return out;
 }
 
-}  // namespace
-
-std::string write_markdown(const std::vector<Row>& rows, std::vector<std::string> methods) {
-  if (methods.empty())
-    for (const auto& r : rows)
-      if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
-  // Instances in order of first appearance, each with its rows by method.
+// The rows of a run grouped for the tables: instances in order of first
+// appearance, each with its rows by method.
+struct Grouped {
+  std::vector<std::string> methods;
   std::vector<std::string> order;
   std::map<std::string, std::map<std::string, const Row*>> by;
-  for (const auto& r : rows) {
-    if (!by.count(r.instance)) order.push_back(r.instance);
-    by[r.instance][r.method] = &r;
-  }
-  auto any_row = [&](const std::string& inst) { return by[inst].begin()->second; };
-  auto best_lb = [&](const std::string& inst) {
-    std::vector<Row> rs;
-    for (const auto& [m, r] : by[inst]) rs.push_back(*r);
-    return best_bound(rs);
-  };
 
-  std::string out;
-  // Summary per method.
+  const Row* any_row(const std::string& inst) const { return by.at(inst).begin()->second; }
+  const Row* find(const std::string& inst, const std::string& m) const {
+    const auto& ms = by.at(inst);
+    auto it = ms.find(m);
+    return it == ms.end() ? nullptr : it->second;
+  }
+  double best_lb(const std::string& inst) const {
+    std::vector<Row> rs;
+    for (const auto& [m, r] : by.at(inst)) rs.push_back(*r);
+    return best_bound(rs);
+  }
+};
+
+// The header of a table with a column per method: `head` names the first
+// columns, `align` their separators, `cell` each method's separator.
+void method_header(std::string& out, const Grouped& g, const std::string& head, const std::string& align,
+                   const std::string& cell) {
+  out += head;
+  for (const auto& m : g.methods) out += md_cell(m) + " | ";
+  out += "\n" + align;
+  for (std::size_t i = 0; i < g.methods.size(); ++i) out += cell;
+  out += "\n";
+}
+
+// A table's line for an instance after its first cells: each method's
+// cell, blank where the method did not run on it.
+template <class Cell>
+void method_cells(std::string& out, const Grouped& g, const std::string& inst, Cell cell) {
+  for (const auto& m : g.methods) {
+    const Row* r = g.find(inst, m);
+    out += r ? cell(*r) + " | " : std::string(" | ");
+  }
+  out += "\n";
+}
+
+void summary_table(std::string& out, const std::vector<Row>& rows, const Grouped& g) {
   out += "Per method. gap: (cost - best bound) / cost, the best bound being the largest lower bound any method "
          "proved on the instance; errors include crashes and plans that failed verification.\n\n";
   out += "| method | runs | plans | proven optimal | errors | mean gap | max gap | mean time | max time |\n";
   out += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& m : methods) {
+  for (const auto& m : g.methods) {
     int runs = 0, plans = 0, optimal = 0, errors = 0;
     double gsum = 0, gmax = 0, tsum = 0, tmax = 0;
     for (const auto& r : rows) {
@@ -214,26 +235,51 @@ std::string write_markdown(const std::vector<Row>& rows, std::vector<std::string
                        plans ? percent(gsum / plans) : "—", plans ? percent(gmax) : "—", seconds_text(tsum / runs),
                        seconds_text(tmax));
   }
+}
 
-  // Per size: how many instances each method proves optimal, its mean gap
-  // and its longest run.
+// One size's cell for a method: proven optimal / runs, mean gap, errors,
+// mean time (max time); blank when the method ran on none of `insts`.
+std::string size_cell(const Grouped& g, const std::vector<std::string>& insts, const std::string& m) {
+  int opt_count = 0, plans = 0, errors = 0, ran = 0;
+  double gsum = 0, tsum = 0, tmax = 0;
+  for (const auto& inst : insts) {
+    const Row* rp = g.find(inst, m);
+    if (!rp) continue;
+    const Row& r = *rp;
+    ++ran;
+    tsum += r.seconds;
+    tmax = std::max(tmax, r.seconds);
+    if (r.status == "optimal") ++opt_count;
+    if (r.status == "error") ++errors;
+    if (r.gap) {
+      ++plans;
+      gsum += *r.gap;
+    }
+  }
+  if (!ran) return "";
+  std::string cell = fmt::format("{}/{} opt", opt_count, ran);
+  if (plans) cell += fmt::format(", gap {}", percent(gsum / plans));
+  if (errors) cell += fmt::format(", {} err", errors);
+  cell += fmt::format(", {} (max {})", seconds_text(tsum / ran), seconds_text(tmax));
+  return cell;
+}
+
+// Per size: how many instances each method proves optimal, its mean gap
+// and its longest run.
+void size_table(std::string& out, const Grouped& g) {
   out += "\nPer size. Each cell: proven optimal / runs, mean gap, mean time (max time).\n\n";
-  out += "| family | V | T | instances | objectives | ";
-  for (const auto& m : methods) out += md_cell(m) + " | ";
-  out += "\n|---|---:|---:|---:|---:|";
-  for (std::size_t i = 0; i < methods.size(); ++i) out += "---|";
-  out += "\n";
+  method_header(out, g, "| family | V | T | instances | objectives | ", "|---|---:|---:|---:|---:|", "---|");
   std::vector<std::tuple<std::string, int, int>> sizes;
-  for (const auto& inst : order) {
-    const Row* r = any_row(inst);
+  for (const auto& inst : g.order) {
+    const Row* r = g.any_row(inst);
     auto key = std::make_tuple(r->family, r->vehicles, r->tasks);
     if (std::find(sizes.begin(), sizes.end(), key) == sizes.end()) sizes.push_back(key);
   }
   for (const auto& [fam, v, t] : sizes) {
     std::vector<std::string> insts;
     long long objs = 0;
-    for (const auto& inst : order) {
-      const Row* r = any_row(inst);
+    for (const auto& inst : g.order) {
+      const Row* r = g.any_row(inst);
       if (r->family == fam && r->vehicles == v && r->tasks == t) {
         insts.push_back(inst);
         objs += r->objectives;
@@ -242,83 +288,56 @@ std::string write_markdown(const std::vector<Row>& rows, std::vector<std::string
     const auto n = static_cast<long long>(insts.size());
     out += fmt::format("| {} | {} | {} | {} | {:.1f} | ", md_cell(fam.empty() ? "—" : fam), v, t, n,
                        static_cast<double>(objs) / static_cast<double>(n));
-    for (const auto& m : methods) {
-      int opt_count = 0, plans = 0, errors = 0, ran = 0;
-      double gsum = 0, tsum = 0, tmax = 0;
-      for (const auto& inst : insts) {
-        auto it = by[inst].find(m);
-        if (it == by[inst].end()) continue;
-        const Row& r = *it->second;
-        ++ran;
-        tsum += r.seconds;
-        tmax = std::max(tmax, r.seconds);
-        if (r.status == "optimal") ++opt_count;
-        if (r.status == "error") ++errors;
-        if (r.gap) {
-          ++plans;
-          gsum += *r.gap;
-        }
-      }
-      if (!ran) {
-        out += " | ";
-        continue;
-      }
-      std::string cell = fmt::format("{}/{} opt", opt_count, ran);
-      if (plans) cell += fmt::format(", gap {}", percent(gsum / plans));
-      if (errors) cell += fmt::format(", {} err", errors);
-      cell += fmt::format(", {} (max {})", seconds_text(tsum / ran), seconds_text(tmax));
-      out += cell + " | ";
+    for (const auto& m : g.methods) {
+      const std::string cell = size_cell(g, insts, m);
+      out += cell.empty() ? std::string(" | ") : cell + " | ";
     }
     out += "\n";
   }
+}
 
-  // Per instance: cost and gap.
+// Per instance: cost and gap; then time, nodes and status.
+void instance_tables(std::string& out, const Grouped& g) {
   out += "\nPer instance: cost (gap to the best bound); * marks a proven optimum.\n\n";
-  out += "| instance | objectives | best bound | ";
-  for (const auto& m : methods) out += md_cell(m) + " | ";
-  out += "\n|---|---:|---:|";
-  for (std::size_t i = 0; i < methods.size(); ++i) out += "---:|";
-  out += "\n";
-  for (const auto& inst : order) {
-    out += fmt::format("| {} | {} | {:.1f} | ", md_cell(inst), any_row(inst)->objectives, best_lb(inst));
-    for (const auto& m : methods) {
-      auto it = by[inst].find(m);
-      if (it == by[inst].end()) {
-        out += " | ";
-        continue;
-      }
-      const Row& r = *it->second;
+  method_header(out, g, "| instance | objectives | best bound | ", "|---|---:|---:|", "---:|");
+  for (const auto& inst : g.order) {
+    out += fmt::format("| {} | {} | {:.1f} | ", md_cell(inst), g.any_row(inst)->objectives, g.best_lb(inst));
+    method_cells(out, g, inst, [](const Row& r) {
       if (r.cost)
-        out += fmt::format("{:.1f} ({}){} | ", *r.cost, percent(r.gap.value_or(0)), r.status == "optimal" ? " *" : "");
-      else
-        out += md_cell(r.status) + " | ";
-    }
-    out += "\n";
+        return fmt::format("{:.1f} ({}){}", *r.cost, percent(r.gap.value_or(0)), r.status == "optimal" ? " *" : "");
+      return md_cell(r.status);
+    });
   }
 
-  // Per instance: time, nodes and status.
   out += "\nPer instance: time, nodes (enumerate: candidate schedules), status.\n\n";
-  out += "| instance | ";
-  for (const auto& m : methods) out += md_cell(m) + " | ";
-  out += "\n|---|";
-  for (std::size_t i = 0; i < methods.size(); ++i) out += "---|";
-  out += "\n";
-  for (const auto& inst : order) {
+  method_header(out, g, "| instance | ", "|---|", "---|");
+  for (const auto& inst : g.order) {
     out += "| " + md_cell(inst) + " | ";
-    for (const auto& m : methods) {
-      auto it = by[inst].find(m);
-      if (it == by[inst].end()) {
-        out += " | ";
-        continue;
-      }
-      const Row& r = *it->second;
+    method_cells(out, g, inst, [](const Row& r) {
       std::string cell = seconds_text(r.seconds);
       if (r.nodes) cell += fmt::format(", {} nodes", *r.nodes);
       cell += ", " + r.status;
-      out += md_cell(cell) + " | ";
-    }
-    out += "\n";
+      return md_cell(cell);
+    });
   }
+}
+
+}  // namespace
+
+std::string write_markdown(const std::vector<Row>& rows, std::vector<std::string> methods) {
+  if (methods.empty())
+    for (const auto& r : rows)
+      if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+  Grouped g;
+  g.methods = std::move(methods);
+  for (const auto& r : rows) {
+    if (!g.by.count(r.instance)) g.order.push_back(r.instance);
+    g.by[r.instance][r.method] = &r;
+  }
+  std::string out;
+  summary_table(out, rows, g);
+  size_table(out, g);
+  instance_tables(out, g);
   // The cells are written "x | "; drop the trailing blanks of each line.
   std::string tidy;
   for (auto line : split_on(out, '\n')) {
