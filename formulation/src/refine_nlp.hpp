@@ -18,10 +18,7 @@
 
 namespace spaplan::formulation::refine_detail {
 
-using schedule::Assignment;
-using schedule::Plan;
-using schedule::Problem;
-using schedule::Timing;
+using schedule::Assignment, schedule::Plan, schedule::Problem, schedule::Timing;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

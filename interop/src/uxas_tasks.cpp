@@ -72,17 +72,23 @@ void loiter_task(const File& f, pugi::xml_node n, TaskRec& t) {
   }
 }
 
-// ImpactPointSearchTaskService: the point of interest when SearchLocationID
-// is set, else SearchLocation; with a DesiredAction the vehicle flies its
-// LoiterAction there (its location, radius and duration).
-void impact_point_search(const File& f, pugi::xml_node n, TaskRec& t, std::vector<std::string>& warnings) {
-  t.kind = TaskKind::Point;
+// The point searched: SearchLocationID (above 0) names a point of
+// interest, else (UxAS: 0) the SearchLocation field.
+void search_location(const File& f, pugi::xml_node n, TaskRec& t) {
   t.point_ref = optional_ref(f, n, "SearchLocationID");
   if (!t.point_ref) {
     if (!has_object(n, "SearchLocation"))
       f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
     t.points.push_back(location_field(f, n, "SearchLocation").at);
   }
+}
+
+// ImpactPointSearchTaskService: the point of interest when SearchLocationID
+// is set, else SearchLocation; with a DesiredAction the vehicle flies its
+// LoiterAction there (its location, radius and duration).
+void impact_point_search(const File& f, pugi::xml_node n, TaskRec& t, std::vector<std::string>& warnings) {
+  t.kind = TaskKind::Point;
+  search_location(f, n, t);
   t.duration = dwell_seconds(f, n);
   if (optional_value(f, n, "StandoffDistance").value_or(0) != 0) t.view_constraints = true;
   if (!has_object(n, "DesiredAction")) return;
@@ -188,12 +194,7 @@ TaskRec read_task(const File& f, pugi::xml_node n, std::vector<std::string>& war
   } else if (ty == "PatternSearchTask") {
     // UxAS: SearchLocationID 0 means the SearchLocation field.
     t.kind = TaskKind::Area;
-    t.point_ref = optional_ref(f, n, "SearchLocationID");
-    if (!t.point_ref) {
-      if (!has_object(n, "SearchLocation"))
-        f.fail(n, "expected a SearchLocationID above 0 or a <SearchLocation><Location3D>");
-      t.points.push_back(location_field(f, n, "SearchLocation").at);
-    }
+    search_location(f, n, t);
     t.pattern = f.text(n, "Pattern");
     if (t.pattern.empty()) t.pattern = "Spiral";
     if (t.pattern != "Spiral" && t.pattern != "Sector" && t.pattern != "Sweep") {

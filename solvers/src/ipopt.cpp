@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "nlp_util.hpp"
 #include "spaplan/solvers/nlp.hpp"
 
 namespace spaplan::solvers {
@@ -182,12 +183,7 @@ class IpoptSolverImpl : public NlpSolver {
   NlpResult solve(const NlpProblem& p, const NlpOptions& o) override {
     const auto t0 = std::chrono::steady_clock::now();
     NlpResult res;
-    if (o.time_limit && *o.time_limit <= 0) {
-      res.ok = true;
-      res.status = SolveStatus::TimeLimit;
-      res.message = "no time left for Ipopt";
-      return res;
-    }
+    if (detail::no_time_left(o, "Ipopt", res)) return res;
     // No console journal: Ipopt prints nothing unless the caller gave a sink.
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
     if (o.log) app->Jnlst()->AddJournal(new SinkJournal(o.log, Ipopt::J_ITERSUMMARY));

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "nlp_util.hpp"
 #include "spaplan/solvers/nlp.hpp"
 
 namespace spaplan::solvers {
@@ -94,12 +95,7 @@ class NloptSolverImpl : public NlpSolver {
   NlpResult solve(const NlpProblem& p, const NlpOptions& o) override {
     const auto t0 = std::chrono::steady_clock::now();
     NlpResult res;
-    if (o.time_limit && *o.time_limit <= 0) {
-      res.ok = true;
-      res.status = SolveStatus::TimeLimit;
-      res.message = "no time left for NLopt";
-      return res;
-    }
+    if (detail::no_time_left(o, "NLopt", res)) return res;
     Context c;
     c.p = &p;
     c.stop = o.stop_requested;
