@@ -38,9 +38,32 @@ scenario=$(find "$runs" -maxdepth 1 -name '*.xml' ! -iname '*cfg*' 2>/dev/null |
 mkdir -p "$work"
 cd "$work"
 
+# The simulated time to fly: the last completion in plan file $1 plus the margin.
+flight_duration() {
+  local completion
+  completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' "$1" | sort -g | tail -1)
+  awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }'
+}
+# SpaplanAmaseRun (AMASE headless) with the given arguments, killed after
+# $1 seconds of wall clock.
+amase_run() {
+  local limit=$1
+  shift
+  timeout "$limit" java -Djava.awt.headless=true -Xmx1g -cp "$build/classes:$(cat "$build/classpath.txt")" \
+    SpaplanAmaseRun "$@"
+}
+
 case $plan_from in
   file)
     "$spaplan" solve "$messages" -q --deterministic -o plan.json --lmcp response.xml "${solve_args[@]}"
+    # Fly until the last planned completion plus a margin.
+    duration=$(flight_duration plan.json)
+    "$spaplan" amase-scenario "$scenario" response.xml -o scenario.xml --duration "$duration" --holds "$holds"
+    # A bounded run: the simulated time is bounded above; this bounds the
+    # wall clock too (a flight of this length takes a few seconds).
+    amase_run 240 --scenario scenario.xml --output record.xml --duration "$duration" --work . >amase.log 2>&1 ||
+      { cat amase.log; echo "error: AMASE failed or ran over 240 s"; exit 3; }
+    tail -1 amase.log
     ;;
   serve)
     # The live link: SpaplanAmaseRun opens AMASE's TcpServer on a free port
@@ -51,13 +74,10 @@ case $plan_from in
     # length comes from the same plan made offline.
     "$spaplan" serve --help >/dev/null 2>&1 || { echo "skipped: this spaplan has no serve command"; exit 77; }
     "$spaplan" solve "$messages" -q --deterministic -o offline.json "${solve_args[@]}"
-    completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' offline.json | sort -g | tail -1)
-    duration=$(awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }')
-    rate=${SPAPLAN_AMASE_RATE:-20}
-    cp=$build/classes:$(cat "$build/classpath.txt")
+    duration=$(flight_duration offline.json)
     rm -f port record.xml
-    timeout 300 java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario "$scenario" \
-      --output record.xml --duration "$duration" --work . --port 0 --rate "$rate" >amase.log 2>&1 &
+    amase_run 300 --scenario "$scenario" --output record.xml --duration "$duration" --work . --port 0 \
+      --rate "${SPAPLAN_AMASE_RATE:-20}" >amase.log 2>&1 &
     amase=$!
     for _ in $(seq 1 300); do [ -s port ] && break; sleep 0.1; done
     [ -s port ] || { kill $amase 2>/dev/null; cat amase.log; echo "error: AMASE opened no port"; exit 3; }
@@ -69,26 +89,10 @@ case $plan_from in
     tail -1 amase.log
     [ -f serve/request-1/plan.json ] || { cat serve.log; echo "error: serve answered no request"; exit 3; }
     cp serve/request-1/plan.json plan.json
-    check_args=()
-    for ((i = 0; i < ${#solve_args[@]}; i++)); do
-      [ "${solve_args[i]}" = --travel ] && check_args+=(--travel "${solve_args[i + 1]}")
-    done
-    exec "$spaplan" flown-check "$messages" plan.json record.xml --svg flown.svg "${check_args[@]}"
     ;;
   *) echo "fly.sh: --plan-from expects file or serve"; exit 2 ;;
 esac
 
-# Fly until the last planned completion plus a margin.
-completion=$(sed -n 's/^ *"completion": *\([0-9.eE+-]*\).*/\1/p' plan.json | sort -g | tail -1)
-duration=$(awk -v c="${completion:-0}" -v m="$margin" 'BEGIN { printf "%d", c + m }')
-"$spaplan" amase-scenario "$scenario" response.xml -o scenario.xml --duration "$duration" --holds "$holds"
-cp=$build/classes:$(cat "$build/classpath.txt")
-# A bounded run: the simulated time is bounded above; this bounds the wall
-# clock too (a flight of this length takes a few seconds).
-timeout 240 java -Djava.awt.headless=true -Xmx1g -cp "$cp" SpaplanAmaseRun --scenario scenario.xml \
-  --output record.xml --duration "$duration" --work . >amase.log 2>&1 ||
-  { cat amase.log; echo "error: AMASE failed or ran over 240 s"; exit 3; }
-tail -1 amase.log
 # The check binds the plan with the travel model it was made with.
 check_args=()
 for ((i = 0; i < ${#solve_args[@]}; i++)); do
