@@ -45,6 +45,7 @@ int run_replan(const ReplanArgs& a) {
       return kInternal;
     }
     schedule::SolveResult none;
+    none.call = r.call;
     none.status = r.status;
     none.message = r.message;
     return report_no_plan(p, f.method, none, f.output, std::cerr);

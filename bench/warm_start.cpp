@@ -41,7 +41,7 @@ void run(const std::string& file, double limit, mission::CostKind cost) {
     const formulation::MilpOutcome r = formulation::solve_milp(p, s);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("| %s | %s | %s | %s | %.2f | %lld | %s | %.2f | %s |\n", file.c_str(), mode, start.c_str(),
-                schedule::to_string(r.status), secs, r.stats.value("nodes", 0LL),
+                r.word(), secs, r.stats.value("nodes", 0LL),
                 r.timing ? fmt::format("{:.2f}", r.timing->cost).c_str() : "-", r.lower_bound,
                 r.stats.value("start_outcome", std::string("-")).c_str());
     std::fflush(stdout);

@@ -162,7 +162,7 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
     v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const schedule::SolveResult& res = v.result;
   r.seconds = v.seconds;
-  r.status = schedule::to_string(res.status);
+  r.status = res.word();
   r.message = res.message;
   if (res.plan) {
     const schedule::Plan& plan = *res.plan;

@@ -73,14 +73,16 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
     if (k == 0) sum.seconds_to_first = r.stats.seconds_to_first;
     sum.seconds_to_best = stop.elapsed();
     if (!r.best || !r.timing) {
+      std::string why =
+          fmt::format("alg1: segment {} of {}: {}", k + 1, segments.size(), r.message.empty() ? "no plan" : r.message);
+      // "Optimal" without a plan is a failure of the search, not a claim.
+      if (r.call == schedule::CallStatus::Error || r.status == schedule::Status::Optimal)
+        return schedule::SolveResult::failure(std::move(why));
       schedule::SolveResult res;
       // A later segment planned after the earlier segments' myopic choices:
       // its infeasibility says nothing about the mission's (issue 10).
-      res.status = r.status == schedule::Status::Optimal                    ? schedule::Status::Error
-                   : r.status == schedule::Status::Infeasible && k > 0 ? schedule::Status::Unknown
-                                                                         : r.status;
-      res.message = fmt::format("alg1: segment {} of {}: {}", k + 1, segments.size(),
-                                r.message.empty() ? "no plan" : r.message);
+      res.status = r.status == schedule::Status::Infeasible && k > 0 ? schedule::Status::Unknown : r.status;
+      res.message = std::move(why);
       return res;
     }
     if (r.status != schedule::Status::Optimal && r.status != schedule::Status::Feasible) status = r.status;
@@ -110,7 +112,7 @@ schedule::SolveResult Alg1Planner::solve(const schedule::Problem& p, const sched
   stats["psi"] = psi;
   stats["segments"] = segments.size();
   stats["segment_psi"] = segment_psi;
-  return detail::make_result(p, o, total, name(), status, lb, stats, "");
+  return detail::make_result(p, o, total, name(), schedule::CallStatus::Ok, status, lb, stats, "");
 }
 
 schedule::PlannerSpecs Alg1Planner::specs() const {

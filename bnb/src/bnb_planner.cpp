@@ -10,7 +10,7 @@ schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedu
   // The option "dominance" (false) turns the dominance table off (for comparisons).
   if (auto d = o.values.get_bool("dominance")) so.dominance = *d;
   SearchResult r = tree_search(p, so, stop);
-  return detail::make_result(p, o, r.best, name(), r.status, r.lower_bound, detail::stats_json(r.stats), r.message);
+  return detail::make_result(p, o, r.best, name(), r.call, r.status, r.lower_bound, detail::stats_json(r.stats), r.message);
 }
 
 schedule::PlannerSpecs BnbPlanner::specs() const {

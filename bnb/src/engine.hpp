@@ -335,6 +335,7 @@ class Engine {
   bool bnb_phase_ = false;
   bool stopped_ = false;
   Status stop_status_ = Status::Feasible;
+  bool failed_ = false;  // the search itself failed (error_ says why): no model status
   bool stop_at_first_ = false;
   std::string error_;
   std::string dead_end_;

@@ -115,7 +115,7 @@ int Engine::enter(int depth) {
   if (limits()) {
     // This node is open: its bound covers its whole subtree (a leaf that was
     // not evaluated: its cost, which the search's times bound from below).
-    if (stop_status_ != Status::Error) stop_lb_ = std::min(stop_lb_, done_[root_] ? leaf_cost() : bound());
+    if (!failed_) stop_lb_ = std::min(stop_lb_, done_[root_] ? leaf_cost() : bound());
     return -1;
   }
   if (done_[root_]) {
@@ -137,7 +137,7 @@ int Engine::enter(int depth) {
   lbs_[depth] = lb;
   if (!generate(depth, true)) {
     stopped_ = true;
-    stop_status_ = Status::Error;
+    failed_ = true;
     return -1;
   }
   order_children(depth);
@@ -176,7 +176,7 @@ void Engine::order_children(int depth) {
 bool Engine::regenerate(int depth) {
   if (!generate(depth, true)) {
     stopped_ = true;
-    stop_status_ = Status::Error;
+    failed_ = true;
     return false;
   }
   order_children(depth);
@@ -234,7 +234,7 @@ bool Engine::search() {
     long long budget = std::max<long long>(64, poll_mask_ + 1);
     for (int d = depth; d >= 0; --d) {
       undo(marks[d]);
-      if (stop_status_ == Status::Error) continue;
+      if (failed_) continue;
       if (stop_at_first_) {
         // Greedy mode does not bound the open siblings: only the root's
         // bound covers them (issue 10).
@@ -283,7 +283,7 @@ void Engine::greedy_descent() {
     // No backtracking: one child buffer serves every step.
     if (!generate(0, false)) {
       stopped_ = true;
-      stop_status_ = Status::Error;
+      failed_ = true;
       break;
     }
     const auto& kids = buf_[0];
@@ -417,7 +417,10 @@ SearchResult Engine::run() {
   std::string err;
   if (!setup(err)) {
     // Stopped while setting up: nothing searched, nothing claimed.
-    res.status = stopped_ ? stop_status_ : Status::Error;
+    if (stopped_)
+      res.status = stop_status_;
+    else
+      res.call = schedule::CallStatus::Error;
     res.message = stopped_ ? "the search stopped while it set up its tables, before it found a plan" : err;
     return res;
   }
@@ -458,8 +461,8 @@ SearchResult Engine::run() {
   st_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   res.stats = st_;
 
-  if (!error_.empty() || (stopped_ && stop_status_ == Status::Error)) {
-    res.status = Status::Error;
+  if (!error_.empty() || failed_) {
+    res.call = schedule::CallStatus::Error;
     res.message = error_;
     return res;
   }

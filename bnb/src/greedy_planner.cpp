@@ -11,7 +11,7 @@ schedule::SolveResult GreedyPlanner::solve(const schedule::Problem& p, const sch
   SearchResult r = tree_search(p, so, stop);
   // The dive's plan is never claimed optimal, even when it happens to be.
   schedule::Status status = r.status == schedule::Status::Optimal ? schedule::Status::Feasible : r.status;
-  return detail::make_result(p, o, r.best, name(), status, r.lower_bound, detail::stats_json(r.stats), r.message);
+  return detail::make_result(p, o, r.best, name(), r.call, status, r.lower_bound, detail::stats_json(r.stats), r.message);
 }
 
 schedule::PlannerSpecs GreedyPlanner::specs() const {

@@ -22,8 +22,9 @@ nlohmann::json stats_json(const SearchStats& s) {
 
 schedule::SolveResult make_result(const schedule::Problem& p, const schedule::SolveOptions& o,
                                   const std::optional<schedule::Assignment>& a, const std::string& method,
-                                  schedule::Status status, double lower_bound, const nlohmann::json& stats,
-                                  const std::string& message) {
+                                  schedule::CallStatus call, schedule::Status status, double lower_bound,
+                                  const nlohmann::json& stats, const std::string& message) {
+  if (call == schedule::CallStatus::Error) return schedule::SolveResult::failure(message);
   schedule::SolveResult res;
   res.status = status;
   res.message = message;
@@ -33,9 +34,7 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
   if (!t.feasible) {
     // The search only builds schedules that satisfy the semantics; reaching
     // this is a bug, reported rather than printed as a plan.
-    res.status = schedule::Status::Error;
-    res.message = method + ": internal error: the plan found has no timing: " + t.reason;
-    return res;
+    return schedule::SolveResult::failure(method + ": internal error: the plan found has no timing: " + t.reason);
   }
   // A re-timing that hit the timing's budget may be later than the search's
   // own: the plan stands, a proof of its optimality does not.

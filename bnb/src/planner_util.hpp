@@ -17,7 +17,7 @@ nlohmann::json stats_json(const SearchStats& s);
 // status, bound, stats and waypoints. Without an assignment: no plan.
 schedule::SolveResult make_result(const schedule::Problem& p, const schedule::SolveOptions& o,
                                   const std::optional<schedule::Assignment>& a, const std::string& method,
-                                  schedule::Status status, double lower_bound, const nlohmann::json& stats,
+                                  schedule::CallStatus call, schedule::Status status, double lower_bound, const nlohmann::json& stats,
                                   const std::string& message);
 
 // The stats of stats_json, declared (PlannerSpecs::stats).

@@ -12,7 +12,7 @@ using schedule::Status;
 SearchResult tree_search(const Problem& p, const SearchOptions& o, const schedule::Termination& stop) {
   if (p.mission == nullptr) {
     SearchResult r;
-    r.status = Status::Error;
+    r.call = schedule::CallStatus::Error;
     r.message = "the problem has no mission";
     return r;
   }

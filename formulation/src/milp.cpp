@@ -30,9 +30,9 @@ Status status_of(solvers::SolveStatus s) {
     case solvers::SolveStatus::TimeLimit: return Status::TimeLimit;
     case solvers::SolveStatus::NodeLimit: return Status::NodeLimit;
     case solvers::SolveStatus::Interrupted: return Status::Interrupted;
-    case solvers::SolveStatus::Error: return Status::Error;
+    case solvers::SolveStatus::Error: return Status::Unknown;  // the call failed: solve_milp says so apart
   }
-  return Status::Error;
+  return Status::Unknown;
 }
 
 }  // namespace
@@ -40,7 +40,7 @@ Status status_of(solvers::SolveStatus s) {
 MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   MilpOutcome out;
   if (p.dot == mission::DotSemantics::Assignment) {
-    out.status = Status::Error;
+    out.call = schedule::CallStatus::Error;
     out.message =
         "milp: the MILP models completion semantics only; under `--dot assignment` use --method bnb or enumerate";
     return out;
@@ -116,7 +116,8 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   out.stats["milp_status"] = solvers::to_string(r.status);
   out.status = reason(status_of(r.status));
   if (!r.ok || r.status == solvers::SolveStatus::Error) {
-    out.status = Status::Error;
+    out.call = schedule::CallStatus::Error;
+    out.status = Status::Unknown;
     out.message = "milp: " + r.message;
     if (r.solution.empty()) return out;
   }
@@ -135,13 +136,15 @@ MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s) {
   std::string why;
   std::optional<schedule::Assignment> a = b.extract(r.solution, why);
   if (!a) {
-    out.status = Status::Error;
+    out.call = schedule::CallStatus::Error;
+    out.status = Status::Unknown;
     out.message = "milp: internal error: " + why;
     return out;
   }
   schedule::Timing tm = schedule::earliest_timing(p, *a);
   if (!tm.feasible) {
-    out.status = Status::Error;
+    out.call = schedule::CallStatus::Error;
+    out.status = Status::Unknown;
     out.message = "milp: internal error: the MILP solution has no timing: " + tm.reason;
     return out;
   }

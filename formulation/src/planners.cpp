@@ -39,12 +39,7 @@ Status stop_status(Status s, const schedule::Termination& stop) {
   return s == Status::Interrupted ? stop.reason() : s;
 }
 
-SolveResult error(std::string message) {
-  SolveResult r;
-  r.status = Status::Error;
-  r.message = std::move(message);
-  return r;
-}
+SolveResult error(std::string message) { return SolveResult::failure(std::move(message)); }
 
 // Finishes a plan: waypoints, status, bounds, the optional refinement and
 // the common stats.
@@ -67,7 +62,8 @@ SolveResult finish(const schedule::Problem& p, const schedule::SolveOptions& o, 
 struct Incumbent {
   std::optional<schedule::Assignment> best;
   std::optional<schedule::Timing> timing;
-  Status status = Status::Error;
+  schedule::CallStatus call = schedule::CallStatus::Ok;
+  Status status = Status::Unknown;
   double lower_bound = 0;
   std::string message;
   nlohmann::json stats = nlohmann::json::object();
@@ -79,10 +75,11 @@ Incumbent tree_incumbent(const schedule::Problem& p, bool first_only, const sche
   bnb::SearchOptions so;
   so.first_incumbent_only = first_only;
   bnb::SearchResult sr = bnb::tree_search(p, so, stop);
+  inc.call = sr.call;
   inc.status = sr.status;
   inc.lower_bound = sr.lower_bound;
   inc.message = sr.message;
-  inc.stats = {{"bnb_status", schedule::to_string(sr.status)},
+  inc.stats = {{"bnb_status", schedule::status_word(sr.call, sr.status)},
                {"bnb_nodes", sr.stats.nodes},
                {"bnb_seconds", sr.stats.seconds}};
   if (sr.best) {
@@ -100,7 +97,7 @@ Incumbent tree_incumbent(const schedule::Problem& p, bool first_only, const sche
 // The tree search's proven bound (its root bound for a first incumbent), 0
 // when it proved nothing.
 double inc_bound(const Incumbent& inc) {
-  return inc.best && inc.status != Status::Error ? inc.lower_bound : 0.0;
+  return inc.best && inc.call == schedule::CallStatus::Ok ? inc.lower_bound : 0.0;
 }
 
 MilpSettings milp_settings(const schedule::SolveOptions& o, const schedule::Termination& stop) {
@@ -147,11 +144,14 @@ SolveResult MilpPlanner::solve(const schedule::Problem& p, const schedule::Solve
       plan.method = name();
       plan.stats = mo.stats;
       merge(plan.stats, inc.stats);
-      const Status st = mo.status == Status::Error ? Status::Feasible : mo.status;
+      const Status st = mo.failed() ? Status::Feasible : mo.status;
       return finish(p, o, stop, std::move(plan), st, std::max(mo.lower_bound, inc_bound(inc)), "none", mo.message);
     }
+    if (mo.failed()) return error(mo.message);
     return r;
   }
+  // A solution from a call that failed is no plan to claim anything with.
+  if (mo.failed()) return error(mo.message);
   Plan plan = schedule::make_plan(p, *mo.assignment, *mo.timing);
   plan.method = name();
   plan.stats = mo.stats;
@@ -200,11 +200,13 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   }
   if (external(inc.status) || !completion) {
     if (!inc.best) {
+      if (!completion)
+        return error(
+            "exact: the tree search did not finish within its node budget and the MILP models completion semantics "
+            "only; use --method bnb under `--dot assignment`");
       SolveResult r;
-      r.status = completion ? inc.status : Status::Error;
-      r.message = completion ? "exact: stopped before the tree search found a plan"
-                             : "exact: the tree search did not finish within its node budget and the MILP models "
-                               "completion semantics only; use --method bnb under `--dot assignment`";
+      r.status = inc.status;
+      r.message = "exact: stopped before the tree search found a plan";
       return r;
     }
     Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
@@ -246,8 +248,8 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     best = mo.assignment;
     best_timing = mo.timing;
   }
-  if (mo.status != Status::Error && mo.status != Status::Infeasible) lb = std::max(lb, mo.lower_bound);
-  if (mo.status == Status::Error && !mo.message.empty()) message = mo.message;
+  if (!mo.failed() && mo.status != Status::Infeasible) lb = std::max(lb, mo.lower_bound);
+  if (mo.failed() && !mo.message.empty()) message = mo.message;
   if (mo.status == Status::Optimal && mo.assignment) {
     Plan plan = schedule::make_plan(p, *mo.assignment, *mo.timing);
     plan.method = name();
@@ -257,7 +259,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
 
   // Stage 3: the MILP stopped without a proof; the tree search runs to
   // completion (or the limit), pruning with the best cost so far.
-  Status status = mo.status == Status::Error ? Status::Feasible : mo.status;
+  Status status = mo.failed() ? Status::Feasible : mo.status;
   const char* proved_by = "none";
   const bool time_left = !work.time_left() || *work.time_left() > 0;
   if (!(mo.status == Status::Interrupted || (work.should_stop(-1) && work.reason() == Status::Interrupted)) &&
@@ -266,7 +268,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     if (best_timing) so.upper_bound = best_timing->cost;
     bnb::SearchResult sr = bnb::tree_search(p, so, work);
     stats["stages"].push_back("bnb");
-    stats["bnb2_status"] = schedule::to_string(sr.status);
+    stats["bnb2_status"] = schedule::status_word(sr.call, sr.status);
     stats["bnb2_nodes"] = sr.stats.nodes;
     stats["bnb2_seconds"] = sr.stats.seconds;
     if (sr.best) {
@@ -297,17 +299,21 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
         return r;
       }
     } else {
-      if (sr.status != Status::Error) lb = std::max(lb, sr.lower_bound);
+      const bool failed = sr.call == schedule::CallStatus::Error;
+      if (!failed) lb = std::max(lb, sr.lower_bound);
       status = external(sr.status) ? sr.status : status;
-      if (sr.status == Status::Error && !sr.message.empty())
+      if (failed && !sr.message.empty())
         message += (message.empty() ? "" : "; ") + ("exact: tree search: " + sr.message);
     }
   }
   if (!best) {
+    std::string why = message.empty() ? "exact: no plan was found within the limits" : message;
+    // Nothing found and no stop to name: the stages failed.
+    if (status == Status::Feasible) return error(std::move(why));
     SolveResult r;
-    r.status = status == Status::Feasible ? Status::Error : status;
+    r.status = status;
     r.lower_bound = lb;
-    r.message = message.empty() ? "exact: no plan was found within the limits" : message;
+    r.message = std::move(why);
     return r;
   }
   if (best_timing && lb >= best_timing->cost - 1e-9 * std::max(1.0, std::abs(best_timing->cost)) &&

@@ -127,7 +127,7 @@ SpeedBound max_speed_bound(const Problem& p, double nominal_bound, const schedul
   q.mission = &fast;
   const schedule::Termination budget = stop | schedule::Termination::node_limit(node_budget);
   const bnb::SearchResult sr = bnb::tree_search(q, {}, budget);
-  b.stats = {{"status", schedule::to_string(sr.status)}, {"nodes", sr.stats.nodes}, {"seconds", sr.stats.seconds}};
+  b.stats = {{"status", schedule::status_word(sr.call, sr.status)}, {"nodes", sr.stats.nodes}, {"seconds", sr.stats.seconds}};
   switch (sr.status) {
     case Status::Optimal: b.value = sr.timing ? sr.timing->cost : sr.lower_bound; break;
     case Status::Feasible:
@@ -136,9 +136,9 @@ SpeedBound max_speed_bound(const Problem& p, double nominal_bound, const schedul
     case Status::Interrupted:
     case Status::MemoryLimit: b.value = sr.lower_bound; break;
     case Status::Infeasible:  // a plan exists: nothing to trust here
-    case Status::Unknown:
-    case Status::Error: b.value = -kInf; break;
+    case Status::Unknown: b.value = -kInf; break;
   }
+  if (sr.call == schedule::CallStatus::Error) b.value = -kInf;  // a failed search proves nothing
   if (!(std::isfinite(b.value) && b.value > 0)) b.value = -kInf;
   b.by = std::isfinite(b.value) ? "max_speed_search" : "none";
   b.stats["lower_bound"] = b.value;  // null when none

@@ -76,10 +76,10 @@ int report_no_plan(const schedule::Problem& p, const std::string& method, const 
                    const std::string& output, std::ostream& err) {
   using schedule::Status;
   const Status st = r.status;
-  if (st == Status::Infeasible) {
-    err << "infeasible: " << r.message << "\n";
-  } else if (!r.ok()) {
+  if (!r.ok()) {
     err << "error: " << (r.message.empty() ? "no plan found" : r.message) << "\n";
+  } else if (st == Status::Infeasible) {
+    err << "infeasible: " << r.message << "\n";
   } else {
     err << fmt::format("no plan found (status {}): {}\n", schedule::to_string(st),
                        r.message.empty() ? "the solve stopped before it found one; nothing was proven" : r.message);
@@ -100,9 +100,9 @@ int report_no_plan(const schedule::Problem& p, const std::string& method, const 
     rec.stats = {{"plan_found", false}, {"message", r.message}};
     write_file_atomic(output, schedule::write_plan_json(rec));
   }
+  if (!r.ok()) return kBadInput;
   if (st == Status::Infeasible) return kInfeasible;
   if (st == Status::Interrupted) return kInterrupted;
-  if (!r.ok()) return kBadInput;
   return kNoPlan;
 }
 

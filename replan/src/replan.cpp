@@ -149,13 +149,14 @@ Outcome replan(const schedule::Problem& original, const Plan& old, const Request
   schedule::Problem rp = schedule::bind(*rm, r.term, original.cost, original.dot);
   schedule::SolveResult sr = planner.solve(rp, options, stop);
   if (!sr.plan) {
+    out.call = sr.call;
     out.status = sr.status;
     out.message =
         fmt::format("after T = {}: {}", rq.at, sr.message.empty() ? "no plan found" : explain(r, rp, sr.message));
     return out;
   }
   if (auto errs = schedule::verify(rp, *sr.plan); !errs.empty()) {
-    out.status = schedule::Status::Error;
+    out.call = schedule::CallStatus::Error;
     out.internal = true;
     out.message = fmt::format("the {} plan of the residual mission fails verification ({} violations; the first: {})",
                               sr.plan->method, errs.size(), explain(r, rp, errs.front()));

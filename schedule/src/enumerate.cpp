@@ -127,7 +127,7 @@ SolveResult EnumeratePlanner::solve(const Problem& p, const SolveOptions& o, con
   SolveResult res;
   const double total = enumerate_candidates(p);
   if (!(total <= kMaxCandidates)) {
-    res.status = Status::Error;
+    res.call = CallStatus::Error;
     res.message = std::isinf(total)
                       ? fmt::format("enumerate: instance too large (more than {:.0f} candidate schedules); use "
                                     "--method bnb or milp",

@@ -40,7 +40,7 @@ using ji::fail;
 using ji::member;
 
 const ji::Keys kStatusNames = {"optimal",     "feasible",     "infeasible", "time_limit", "node_limit",
-                               "interrupted", "memory_limit", "error",      "unknown"};
+                               "interrupted", "memory_limit", "unknown"};
 const ji::Keys kPlanKeys = {"scenario", "spec",    "objective", "dot",      "method", "cost",
                             "lower_bound", "optimal", "status",    "vehicles", "stats"};
 const ji::Keys kVehicleKeys = {"id", "completion", "schedule", "waypoints"};
@@ -236,6 +236,8 @@ const char* to_string(Status s) {
   const auto i = static_cast<std::size_t>(s);
   return i < kStatusNames.size() ? kStatusNames.begin()[i].data() : "unknown";
 }
+
+const char* status_word(CallStatus call, Status status) { return call == CallStatus::Error ? "error" : to_string(status); }
 
 std::optional<Status> status_from_string(const std::string& s) {
   for (std::size_t i = 0; i < kStatusNames.size(); ++i) {

@@ -82,6 +82,13 @@ void finish_plan(const Problem& p, Plan& plan, Status status, double lower_bound
   add_waypoints(p, plan, loiter);
 }
 
+SolveResult SolveResult::failure(std::string why) {
+  SolveResult r;
+  r.call = CallStatus::Error;
+  r.message = std::move(why);
+  return r;
+}
+
 SolveResult result_of(Plan plan, std::string message) {
   SolveResult r;
   r.status = plan.status;

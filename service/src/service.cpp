@@ -435,7 +435,7 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     const schedule::SolveResult& r = v.result;
     if (!r.plan) {
       ++counters_.failures;
-      log(fmt::format("{}: no plan ({}{}); no response sent", name, schedule::to_string(r.status),
+      log(fmt::format("{}: no plan ({}{}); no response sent", name, r.word(),
                       r.message.empty() ? "" : ": " + r.message));
       return std::nullopt;
     }
@@ -507,7 +507,7 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     for (const std::string& note : r.notes) log(fmt::format("{}: note: {}", name, note));
     if (!r.plan) {
       ++counters_.failures;
-      log(fmt::format("{}: no new plan ({}{}); nothing sent", name, schedule::to_string(r.status),
+      log(fmt::format("{}: no new plan ({}{}); nothing sent", name, schedule::status_word(r.call, r.status),
                       r.message.empty() ? "" : ": " + r.message));
       return std::nullopt;
     }

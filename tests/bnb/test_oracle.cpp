@@ -42,7 +42,7 @@ TEST_CASE("bnb proves enumerate's optimum on the scenarios") {
         bnb::BnbPlanner bb;
         auto e = en.solve(p, {}, {});
         auto b = bb.solve(p, {}, {});
-        REQUIRE(e.status != schedule::Status::Error);
+        REQUIRE(e.ok());
         if (e.status == schedule::Status::Infeasible) {
           CHECK(b.status == schedule::Status::Infeasible);
           continue;

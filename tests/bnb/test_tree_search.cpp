@@ -191,7 +191,7 @@ TEST_CASE("start states, release and synchronized start") {
 
   bnb::SearchOptions bad;
   bad.starts = {{{0, 0}, 0, false}};
-  CHECK(bnb::tree_search(f.problem, bad, {}).status == schedule::Status::Error);
+  CHECK(bnb::tree_search(f.problem, bad, {}).call == schedule::CallStatus::Error);
 }
 
 TEST_CASE("an upper bound prunes from the start") {

@@ -115,7 +115,7 @@ TEST_CASE("exact refines its plan when asked") {
   CHECK_FALSE(schedule::set_from_text(snopt.values, planner.specs().options, "refine", "snopt").empty());
   snopt.values.set("refine", std::string("snopt"));
   auto bad = planner.solve(in.problem, snopt, {});
-  CHECK(bad.status == Status::Error);
+  CHECK_FALSE(bad.ok());
 }
 
 TEST_CASE("exact: a MILP stopped without a proof hands over to the completed tree search") {

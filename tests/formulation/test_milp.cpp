@@ -149,10 +149,10 @@ TEST_CASE("milp refuses assignment semantics") {
                                         mission::DotSemantics::Assignment);
   MilpPlanner planner;
   auto r = planner.solve(in.problem, {}, {});
-  CHECK(r.status == Status::Error);
+  CHECK_FALSE(r.ok());
   CHECK_FALSE(r.plan);
   CHECK_THAT(r.message, Catch::Contains("completion semantics"));
-  CHECK(solve_milp(in.problem, {}).status == Status::Error);
+  CHECK(solve_milp(in.problem, {}).failed());
 }
 
 TEST_CASE("milp takes an incumbent as its start and bounds the horizon with it") {

@@ -361,13 +361,17 @@ TEST_CASE("plan: status names", "[plan]") {
   const std::pair<Status, const char*> names[] = {
       {Status::Optimal, "optimal"},         {Status::Feasible, "feasible"},       {Status::Infeasible, "infeasible"},
       {Status::TimeLimit, "time_limit"},    {Status::NodeLimit, "node_limit"},    {Status::Interrupted, "interrupted"},
-      {Status::MemoryLimit, "memory_limit"}, {Status::Error, "error"},
+      {Status::MemoryLimit, "memory_limit"}, {Status::Unknown, "unknown"},
   };
   for (const auto& [status, name] : names) {
     CHECK(std::string(to_string(status)) == name);
     CHECK(status_from_string(name) == status);
   }
   CHECK_FALSE(status_from_string("Optimal").has_value());
+  // A failed call is a CallStatus, not a model status: no plan has it.
+  CHECK_FALSE(status_from_string("error").has_value());
+  CHECK(std::string(status_word(CallStatus::Error, Status::Optimal)) == "error");
+  CHECK(std::string(status_word(CallStatus::Ok, Status::NodeLimit)) == "node_limit");
   CHECK_FALSE(status_from_string("").has_value());
 }
 

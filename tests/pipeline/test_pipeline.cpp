@@ -80,7 +80,7 @@ TEST_CASE("pipeline: a solve without a plan: the record and the exit code") {
   std::filesystem::remove(out);
   r.status = schedule::Status::Infeasible;
   CHECK(pipeline::report_no_plan(f.p, "bnb", r, out, err) == pipeline::kInfeasible);
-  r.status = schedule::Status::Error;
+  r.call = schedule::CallStatus::Error;
   CHECK(pipeline::report_no_plan(f.p, "bnb", r, out, err) == pipeline::kBadInput);
   CHECK_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(dir);

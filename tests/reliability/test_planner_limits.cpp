@@ -46,7 +46,7 @@ void check_all(const schedule::Termination& stop, Status expected) {
     const Fixture& f = name == "enumerate" ? small : big;
     schedule::SolveResult r;
     REQUIRE_NOTHROW(r = planner->solve(f.p, {}, stop));
-    INFO(name << ": status " << schedule::to_string(r.status) << ", " << r.message);
+    INFO(name << ": status " << r.word() << ", " << r.message);
     if (name == "greedy") {
       CHECK((r.status == expected || r.status == Status::Feasible || r.status == Status::Optimal));
     } else {
@@ -104,11 +104,11 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
       CHECK(r.status != Status::Infeasible);
       CHECK(r.status != Status::Optimal);
       if (name == "enumerate") {
-        CHECK(r.status == Status::Error);
+        CHECK_FALSE(r.ok());
         CHECK_THAT(r.message, Catch::Contains("too large"));
       } else if (name == "greedy") {
         CHECK((r.status == expected || r.status == Status::Feasible));
-      } else if (r.status == Status::Error) {
+      } else if (!r.ok()) {
         // The tree search refuses a synchronized start of the large mixed
         // and sync instances (issue 14); that is the only error allowed here.
         CHECK((family == "mixed" || family == "sync"));

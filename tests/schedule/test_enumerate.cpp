@@ -61,7 +61,7 @@ TEST_CASE("enumerate refuses instances too large for it") {
   auto f = testing::make_fixture(kVehicles, tasks, spec);
   schedule::EnumeratePlanner e;
   auto r = e.solve(f.problem, {}, {});
-  CHECK(r.status == schedule::Status::Error);
+  CHECK_FALSE(r.ok());
   CHECK_THAT(r.message, Catch::StartsWith("enumerate: instance too large"));
 }
 

@@ -61,7 +61,8 @@ struct SearchStats {
 };
 
 struct SearchResult {
-  schedule::Status status = schedule::Status::Error;  // optimal / node_limit / time_limit / infeasible / ...
+  schedule::CallStatus call = schedule::CallStatus::Ok;  // Error: the search failed (message says why)
+  schedule::Status status = schedule::Status::Unknown;  // optimal / node_limit / time_limit / infeasible / ...
   std::optional<schedule::Assignment> best;
   std::optional<schedule::Timing> timing;  // of `best`
   double lower_bound = 0;                  // proven

@@ -31,9 +31,13 @@ struct MilpSettings {
 };
 
 struct MilpOutcome {
+  // Error: the call failed (message says why; status is Unknown, though a
+  // solution Cbc had may still be given).
+  schedule::CallStatus call = schedule::CallStatus::Ok;
   // Optimal, Feasible, TimeLimit, NodeLimit, Interrupted (with or without a
-  // solution), Infeasible, Error.
-  schedule::Status status = schedule::Status::Error;
+  // solution), Infeasible.
+  schedule::Status status = schedule::Status::Unknown;
+  bool failed() const { return call == schedule::CallStatus::Error; }
   // The best solution, re-timed by earliest_timing (so exactly consistent).
   std::optional<schedule::Assignment> assignment;
   std::optional<schedule::Timing> timing;
@@ -44,8 +48,8 @@ struct MilpOutcome {
   nlohmann::json stats = nlohmann::json::object();
 };
 
-// Builds and solves the MILP. Under DotSemantics::Assignment it returns
-// Status::Error (the model encodes completion semantics only).
+// Builds and solves the MILP. Under DotSemantics::Assignment the call fails
+// (the model encodes completion semantics only).
 MilpOutcome solve_milp(const schedule::Problem& p, const MilpSettings& s);
 
 }  // namespace spaplan::formulation

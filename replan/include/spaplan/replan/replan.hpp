@@ -113,7 +113,8 @@ schedule::Plan merge(const schedule::Problem& original, const schedule::Plan& ol
 // plan is not verified here (the caller runs schedule::verify, as `solve`
 // does). Throws as make_residual, and schedule::BindError.
 struct Outcome {
-  schedule::Status status = schedule::Status::Error;
+  schedule::CallStatus call = schedule::CallStatus::Ok;  // Error: the call failed (message says why)
+  schedule::Status status = schedule::Status::Unknown;
   std::optional<schedule::Plan> plan;
   std::string message;             // why infeasible / what failed
   bool internal = false;           // the failure is a bug (the residual plan failed verification)

@@ -36,13 +36,21 @@ struct VehiclePlan {
   std::vector<Waypoint> waypoints;
 };
 
-// Model status of a solve, kept apart from whether the call failed (HiGHS).
-// Which statuses carry a plan and what each certifies: docs/formats.md,
-// "Certificates". Unknown: no plan was found and none was proven impossible
-// (a budget inside the method ran out). Error: the call itself failed.
-enum class Status { Optimal, Feasible, Infeasible, TimeLimit, NodeLimit, Interrupted, MemoryLimit, Error, Unknown };
+// Model status of a solve: what it established about the problem. Whether
+// the call itself worked is a CallStatus, apart from it (HiGHS's
+// HighsStatus vs HighsModelStatus). Which statuses carry a plan and what
+// each certifies: docs/formats.md, "Certificates". Unknown: no plan was
+// found and none was proven impossible (a budget inside the method ran out).
+enum class Status { Optimal, Feasible, Infeasible, TimeLimit, NodeLimit, Interrupted, MemoryLimit, Unknown };
 const char* to_string(Status);
 std::optional<Status> status_from_string(const std::string&);
+
+// Whether a call worked. Error: it failed (bad input for the method, a
+// solver failure); then there is no plan, no claim, and no model status.
+enum class CallStatus { Ok, Error };
+// The word written for an outcome: "error" for a failed call, else the
+// model status's word.
+const char* status_word(CallStatus call, Status status);
 
 struct Plan {
   std::string scenario;

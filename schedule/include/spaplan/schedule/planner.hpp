@@ -92,16 +92,19 @@ struct PlannerSpecs {
 
 // The outcome of a call. As in HiGHS (HighsStatus vs HighsModelStatus),
 // whether the call worked is kept apart from what it established about the
-// problem: `ok()` is false exactly when the call failed (status Error,
-// `message` says why; no plan, no claim). Otherwise `status` is the model
-// status; docs/formats.md, "Certificates", says for each which come with a
-// plan and what cost, lower_bound and gap then mean.
+// problem: `call` is Error exactly when the call failed (`message` says
+// why; no plan, no claim, `status` means nothing). Otherwise `status` is the
+// model status; docs/formats.md, "Certificates", says for each which come
+// with a plan and what cost, lower_bound and gap then mean.
 struct SolveResult {
-  Status status = Status::Error;
+  CallStatus call = CallStatus::Ok;
+  Status status = Status::Unknown;
   std::optional<Plan> plan;  // the best plan found (absent: none)
   double lower_bound = 0;    // proven bound on the optimum (-inf: none)
   std::string message;       // why infeasible / what failed / a note
-  bool ok() const { return status != Status::Error; }
+  bool ok() const { return call == CallStatus::Ok; }
+  const char* word() const { return status_word(call, status); }
+  static SolveResult failure(std::string why);
 };
 
 class Planner {
