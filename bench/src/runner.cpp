@@ -152,11 +152,11 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
     v = pipeline::solve_verified(*planner, problem, schedule::SolveOptions{}, stop);
   } catch (const std::bad_alloc&) {
     v = {};
-    v.result.message = "out of memory";
+    v.result = schedule::SolveResult::failure("out of memory");
   } catch (const std::exception& e) {
     // A method that throws is a row with status error, not a crash.
     v = {};
-    v.result.message = e.what();
+    v.result = schedule::SolveResult::failure(e.what());
   }
   if (!v.result.plan && v.seconds == 0)
     v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

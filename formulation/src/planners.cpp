@@ -161,6 +161,65 @@ SolveResult MilpPlanner::solve(const schedule::Problem& p, const schedule::Solve
   return finish(p, o, stop, std::move(plan), mo.status, lb, proved ? "milp" : "none", mo.message);
 }
 
+namespace {
+
+bool external_stop(Status s) { return s == Status::TimeLimit || s == Status::Interrupted || s == Status::MemoryLimit; }
+
+// What the stages of `exact` hold before its last one.
+struct ExactSoFar {
+  std::optional<schedule::Assignment> best;
+  std::optional<schedule::Timing> best_timing;
+  double lb = 0;
+  std::string message;
+  Status status = Status::Feasible;
+  const char* proved_by = "none";
+};
+
+// The last stage: the tree search to completion (or the limit), pruning
+// with the best cost so far. Returns why when it proved the problem
+// infeasible with no plan in hand; otherwise updates `f`.
+std::optional<std::string> final_tree_search(const schedule::Problem& p, const schedule::Termination& work,
+                                             ExactSoFar& f, nlohmann::json& stats) {
+  bnb::SearchOptions so;
+  if (f.best_timing) so.upper_bound = f.best_timing->cost;
+  bnb::SearchResult sr = bnb::tree_search(p, so, work);
+  stats["stages"].push_back("bnb");
+  stats["bnb2_status"] = schedule::status_word(sr.call, sr.status);
+  stats["bnb2_nodes"] = sr.stats.nodes;
+  stats["bnb2_seconds"] = sr.stats.seconds;
+  if (sr.best) {
+    schedule::Timing t = schedule::earliest_timing(p, *sr.best);
+    if (t.feasible && (!f.best_timing || t.cost < f.best_timing->cost)) {
+      f.best = sr.best;
+      f.best_timing = std::move(t);
+    }
+  }
+  const double tol = 1e-9 * std::max(1.0, f.best_timing ? std::abs(f.best_timing->cost) : 1.0);
+  if (sr.status == Status::Optimal ||
+      (sr.status == Status::Feasible && f.best_timing && sr.lower_bound >= f.best_timing->cost - tol)) {
+    // Completed: nothing beats the best plan (with the upper bound given,
+    // everything below it was searched).
+    f.status = Status::Optimal;
+    f.proved_by = "bnb";
+    if (f.best_timing) f.lb = f.best_timing->cost;
+  } else if (sr.status == Status::Infeasible) {
+    if (!f.best_timing) return sr.message;
+    // Everything below the best cost was searched and nothing found.
+    f.status = Status::Optimal;
+    f.proved_by = "bnb";
+    f.lb = f.best_timing->cost;
+  } else {
+    const bool failed = sr.call == schedule::CallStatus::Error;
+    if (!failed) f.lb = std::max(f.lb, sr.lower_bound);
+    f.status = external_stop(sr.status) ? sr.status : f.status;
+    if (failed && !sr.message.empty())
+      f.message += (f.message.empty() ? "" : "; ") + ("exact: tree search: " + sr.message);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                 const schedule::Termination& stop) {
   const RefineRequest req = refine_request(o);
@@ -170,9 +229,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
 
   // A deterministic budget, so the same input always takes the same path.
   const long long nodes = o.values.get_int("node_budget").value_or(kNodeBudget);
-  auto external = [](Status s) {
-    return s == Status::TimeLimit || s == Status::Interrupted || s == Status::MemoryLimit;
-  };
+  const auto external = external_stop;
 
   // With a refinement and a time limit, kRefineShare of the time is kept
   // for it: the stages run under `work`, the refinement under `stop`.
@@ -259,73 +316,38 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
 
   // Stage 3: the MILP stopped without a proof; the tree search runs to
   // completion (or the limit), pruning with the best cost so far.
-  Status status = mo.failed() ? Status::Feasible : mo.status;
-  const char* proved_by = "none";
+  ExactSoFar f{std::move(best), std::move(best_timing), lb, std::move(message),
+               mo.failed() ? Status::Feasible : mo.status, "none"};
   const bool time_left = !work.time_left() || *work.time_left() > 0;
   if (!(mo.status == Status::Interrupted || (work.should_stop(-1) && work.reason() == Status::Interrupted)) &&
       time_left) {
-    bnb::SearchOptions so;
-    if (best_timing) so.upper_bound = best_timing->cost;
-    bnb::SearchResult sr = bnb::tree_search(p, so, work);
-    stats["stages"].push_back("bnb");
-    stats["bnb2_status"] = schedule::status_word(sr.call, sr.status);
-    stats["bnb2_nodes"] = sr.stats.nodes;
-    stats["bnb2_seconds"] = sr.stats.seconds;
-    if (sr.best) {
-      schedule::Timing t = schedule::earliest_timing(p, *sr.best);
-      if (t.feasible && (!best_timing || t.cost < best_timing->cost)) {
-        best = sr.best;
-        best_timing = std::move(t);
-      }
-    }
-    const double tol = 1e-9 * std::max(1.0, best_timing ? std::abs(best_timing->cost) : 1.0);
-    if (sr.status == Status::Optimal || (sr.status == Status::Feasible && best_timing &&
-                                         sr.lower_bound >= best_timing->cost - tol)) {
-      // Completed: nothing beats the best plan (with the upper bound given,
-      // everything below it was searched).
-      status = Status::Optimal;
-      proved_by = "bnb";
-      if (best_timing) lb = best_timing->cost;
-    } else if (sr.status == Status::Infeasible) {
-      if (best_timing) {
-        // Everything below the best cost was searched and nothing found.
-        status = Status::Optimal;
-        proved_by = "bnb";
-        lb = best_timing->cost;
-      } else {
-        SolveResult r;
-        r.status = Status::Infeasible;
-        r.message = sr.message;
-        return r;
-      }
-    } else {
-      const bool failed = sr.call == schedule::CallStatus::Error;
-      if (!failed) lb = std::max(lb, sr.lower_bound);
-      status = external(sr.status) ? sr.status : status;
-      if (failed && !sr.message.empty())
-        message += (message.empty() ? "" : "; ") + ("exact: tree search: " + sr.message);
+    if (std::optional<std::string> why = final_tree_search(p, work, f, stats)) {
+      SolveResult r;
+      r.status = Status::Infeasible;
+      r.message = std::move(*why);
+      return r;
     }
   }
-  if (!best) {
-    std::string why = message.empty() ? "exact: no plan was found within the limits" : message;
+  if (!f.best) {
+    std::string why = f.message.empty() ? "exact: no plan was found within the limits" : f.message;
     // Nothing found and no stop to name: the stages failed.
-    if (status == Status::Feasible) return error(std::move(why));
+    if (f.status == Status::Feasible) return error(std::move(why));
     SolveResult r;
-    r.status = status;
-    r.lower_bound = lb;
+    r.status = f.status;
+    r.lower_bound = f.lb;
     r.message = std::move(why);
     return r;
   }
-  if (best_timing && lb >= best_timing->cost - 1e-9 * std::max(1.0, std::abs(best_timing->cost)) &&
-      status != Status::Optimal) {
+  if (f.best_timing && f.lb >= f.best_timing->cost - 1e-9 * std::max(1.0, std::abs(f.best_timing->cost)) &&
+      f.status != Status::Optimal) {
     // The bounds of the stages meet the best plan: it is optimal.
-    status = Status::Optimal;
-    proved_by = "bounds";
+    f.status = Status::Optimal;
+    f.proved_by = "bounds";
   }
-  Plan plan = schedule::make_plan(p, *best, *best_timing);
+  Plan plan = schedule::make_plan(p, *f.best, *f.best_timing);
   plan.method = name();
   plan.stats = stats;
-  return finish(p, o, stop, std::move(plan), status, lb, proved_by, message);
+  return finish(p, o, stop, std::move(plan), f.status, f.lb, f.proved_by, f.message);
 }
 
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
@@ -53,7 +53,7 @@ TEST_CASE("the verifier rejects the plans of a broken structure module, and only
   int rejected = 0;
   for (const Case& c : kCases) {
     INFO("spec: " << c.spec);
-    auto f = testing::make_fixture(kVehicles, kTasks, c.spec);
+    auto f = testing::make_instance(kVehicles, kTasks, c.spec);
     schedule::EnumeratePlanner planner;
     auto r = planner.solve(f.problem, {}, {});
     // The planner's own timing accepts its plan either way.

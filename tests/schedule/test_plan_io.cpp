@@ -265,7 +265,7 @@ TEST_CASE("plan: errors name the JSON path", "[plan][errors]") {
   j["status"] = "done";
   CHECK(read_error(j) ==
         "status: expected one of \"optimal\", \"feasible\", \"infeasible\", \"time_limit\", \"node_limit\", "
-        "\"interrupted\", \"memory_limit\", \"error\", \"unknown\", got \"done\"");
+        "\"interrupted\", \"memory_limit\", \"unknown\", got \"done\"");
   j = base;
   j["optimal"] = "yes";
   CHECK(read_error(j) == "optimal: expected true or false, got \"yes\"");

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "fixtures.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/schedule/structure.hpp"
 #include "spaplan/schedule/verify.hpp"
 
@@ -39,7 +39,7 @@ TEST_CASE("structure: the whole-term lists restricted to a selection are the sel
   };
   for (const char* spec : specs) {
     INFO("spec: " << spec);
-    auto f = testing::make_fixture(kVehicles, kTasks, spec);
+    auto f = testing::make_instance(kVehicles, kTasks, spec);
     const auto& t = f.problem.term;
     const int A = f.problem.atom_count();
     int selections = 0;
