@@ -229,7 +229,6 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
 
   // A deterministic budget, so the same input always takes the same path.
   const long long nodes = o.values.get_int("node_budget").value_or(kNodeBudget);
-  const auto external = external_stop;
 
   // With a refinement and a time limit, kRefineShare of the time is kept
   // for it: the stages run under `work`, the refinement under `stop`.
@@ -255,7 +254,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     plan.stats = stats;
     return finish(p, o, stop, std::move(plan), Status::Optimal, inc.timing->cost, "bnb", "");
   }
-  if (external(inc.status) || !completion) {
+  if (external_stop(inc.status) || !completion) {
     if (!inc.best) {
       if (!completion)
         return error(
@@ -269,7 +268,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
     plan.method = name();
     plan.stats = stats;
-    const Status st = external(inc.status) ? inc.status : Status::NodeLimit;
+    const Status st = external_stop(inc.status) ? inc.status : Status::NodeLimit;
     std::string note = completion ? "" : "exact: the MILP does not apply under assignment semantics; the tree "
                                          "search's incumbent is returned";
     return finish(p, o, stop, std::move(plan), st, inc.lower_bound, "none", note);
