@@ -53,6 +53,10 @@ if(SPAPLAN_SANITIZE)
   # stack traces): -g1 in place of -g saves a quarter of this build's compile
   # time and changes no code (docs/reliability.md, "CI time").
   add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+  # -O1, what the ASan documentation recommends for it: a quarter to a third
+  # less compile time per translation unit than -O2, reports just as exact
+  # (docs/reliability.md, "CI time"). Release builds keep their -O3.
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-O1>)
   # ctest reads this script before running any test and sets the sanitizer
   # options in its environment (unless already set): leak checking with the
   # documented third-party suppressions, stack traces, halt on UB.

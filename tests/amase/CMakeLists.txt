@@ -35,4 +35,5 @@ spaplan_amase_test(heatmap-temporal-dubins heatmap-temporal -- --travel dubins)
 # The live link: `spaplan serve` connected to AMASE's TcpServer over TCP
 # (a free port), the simulation at 10 x real time.
 spaplan_amase_test(temporal-test-1-serve temporal-test-1 --plan-from serve)
-set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10)
+# COST: the longest test (a minute of simulated flight): ctest starts it first.
+set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10 COST 60)
