@@ -13,7 +13,9 @@ endif()
 set(AMASE_BUILD ${CMAKE_CURRENT_BINARY_DIR}/amase)
 
 add_test(NAME amase.build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-amase.sh ${SPAPLAN_AMASE_DIR} ${AMASE_BUILD})
-set_tests_properties(amase.build PROPERTIES SKIP_RETURN_CODE 77 LABELS amase TIMEOUT 600 RUN_SERIAL TRUE)
+# RUN_SERIAL: ctest waits for every running test before it starts this one;
+# the highest COST makes that the start of the run, when nothing else runs.
+set_tests_properties(amase.build PROPERTIES SKIP_RETURN_CODE 77 LABELS amase TIMEOUT 600 RUN_SERIAL TRUE COST 1000)
 
 # name, example folder, extra fly.sh arguments. The messages come from the
 # repository's copies (scenarios/uxas), the AMASE scenarios from
@@ -35,5 +37,6 @@ spaplan_amase_test(heatmap-temporal-dubins heatmap-temporal -- --travel dubins)
 # The live link: `spaplan serve` connected to AMASE's TcpServer over TCP
 # (a free port), the simulation at 10 x real time.
 spaplan_amase_test(temporal-test-1-serve temporal-test-1 --plan-from serve)
-# COST: the longest test (a minute of simulated flight): ctest starts it first.
+# COST: the longest test (a minute of simulated flight): ctest starts it right
+# after amase.build, not last.
 set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10 COST 60)
