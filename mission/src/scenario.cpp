@@ -127,6 +127,11 @@ class UniqueIds {
     auto [it, fresh] = first_.emplace(id, path);
     if (!fresh) fail(path, fmt::format("duplicate {} {} (also {})", what, ji::quote(id), it->second));
   }
+  // An element's own id: well formed (check_id) and not seen before.
+  void add_element_id(const std::string& id, const std::string& path) {
+    check_id(id, path);
+    add(id, path);
+  }
 
  private:
   std::unordered_map<std::string, std::string> first_;
@@ -181,8 +186,7 @@ void validate(const Scenario& s) {
   for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
     const Vehicle& v = s.vehicles[i];
     const std::string path = element("vehicles", i);
-    check_id(v.id, member(path, "id"));
-    vehicle_ids.add(v.id, member(path, "id"));
+    vehicle_ids.add_element_id(v.id, member(path, "id"));
     vehicle_index.emplace(v.id, i);
     check_point(v.position, member(path, "position"));
     ji::check_number(v.speed, member(path, "speed"), ji::kPositive);
@@ -220,8 +224,7 @@ void validate(const Scenario& s) {
   for (std::size_t i = 0; i < s.tasks.size(); ++i) {
     const Task& t = s.tasks[i];
     const std::string path = element("tasks", i);
-    check_id(t.id, member(path, "id"));
-    task_ids.add(t.id, member(path, "id"));
+    task_ids.add_element_id(t.id, member(path, "id"));
     switch (t.kind) {
       case TaskKind::Point: check_point(t.position, member(path, "position")); break;
       case TaskKind::Line: check_points(t.path, member(path, "path"), 2); break;
@@ -259,8 +262,7 @@ void validate(const Scenario& s) {
   for (std::size_t i = 0; i < s.keep_out.size(); ++i) {
     const Zone& z = s.keep_out[i];
     const std::string path = element("keep_out", i);
-    check_id(z.id, member(path, "id"));
-    zone_ids.add(z.id, member(path, "id"));
+    zone_ids.add_element_id(z.id, member(path, "id"));
     check_polygon(z.polygon, member(path, "polygon"));
   }
   ji::check_number(s.zone_padding, "zone_padding", ji::kNonNegative);
@@ -290,40 +292,40 @@ const ji::Keys kZoneKeys = {"id", "description", "polygon"};
 const ji::Keys kPowerKeys = {"a", "b"};
 const ji::Keys kOriginKeys = {"lat", "lon", "alt"};
 
-// Optional members: calls `read` with the value and its path when present.
-template <class F>
-void if_present(const json& obj, const std::string& path, const char* key, F&& read) {
-  if (const json* v = ji::find(obj, key)) read(*v, member(path, key));
+using ji::if_present;
+
+// The members every element has: its id, returned, and an optional
+// `description`, free text for people (checked to be a string, not kept).
+std::string read_id_and_description(const json& obj, const std::string& path) {
+  std::string id = ji::require_string(obj, path, "id");
+  if_present(obj, path, "description", [](const json& x, const std::string& p) { ji::get_string(x, p); });
+  return id;
 }
 
 Vehicle read_vehicle(const json& j, const std::string& path) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kVehicleKeys);
+  ji::as_object(j, path, kVehicleKeys);
   Vehicle v;
-  v.id = ji::get_string(ji::require(j, path, "id"), member(path, "id"));
-  if_present(j, path, "description", [](const json& x, const std::string& p) { ji::get_string(x, p); });
-  v.position = ji::get_point(ji::require(j, path, "position"), member(path, "position"));
-  v.speed = ji::get_number(ji::require(j, path, "speed"), member(path, "speed"), ji::kPositive);
+  v.id = read_id_and_description(j, path);
+  v.position = ji::require_point(j, path, "position");
+  v.speed = ji::require_number(j, path, "speed", ji::kPositive);
   v.min_speed = v.speed;
   v.max_speed = v.speed;
-  if_present(j, path, "min_speed", [&](const json& x, const std::string& p) { v.min_speed = ji::get_number(x, p, ji::kPositive); });
-  if_present(j, path, "max_speed", [&](const json& x, const std::string& p) { v.max_speed = ji::get_number(x, p, ji::kPositive); });
-  if_present(j, path, "start_time", [&](const json& x, const std::string& p) { v.start_time = ji::get_number(x, p, ji::kNonNegative); });
-  if_present(j, path, "heading", [&](const json& x, const std::string& p) { v.heading = ji::get_number(x, p, ji::kFinite); });
-  if_present(j, path, "max_bank", [&](const json& x, const std::string& p) { v.max_bank = ji::get_number(x, p, kBank); });
-  if_present(j, path, "altitude", [&](const json& x, const std::string& p) { v.altitude = ji::get_number(x, p, ji::kFinite); });
+  ji::read_number(j, path, "min_speed", ji::kPositive, v.min_speed);
+  ji::read_number(j, path, "max_speed", ji::kPositive, v.max_speed);
+  ji::read_number(j, path, "start_time", ji::kNonNegative, v.start_time);
+  ji::read_number(j, path, "heading", ji::kFinite, v.heading);
+  ji::read_number(j, path, "max_bank", kBank, v.max_bank);
+  ji::read_number(j, path, "altitude", ji::kFinite, v.altitude);
   if_present(j, path, "power", [&](const json& x, const std::string& p) {
-    ji::as_object(x, p);
-    ji::check_keys(x, p, kPowerKeys);
-    if_present(x, p, "a", [&](const json& y, const std::string& q) { v.power.a = ji::get_number(y, q, ji::kNonNegative); });
-    if_present(x, p, "b", [&](const json& y, const std::string& q) { v.power.b = ji::get_number(y, q, ji::kNonNegative); });
+    ji::as_object(x, p, kPowerKeys);
+    ji::read_number(x, p, "a", ji::kNonNegative, v.power.a);
+    ji::read_number(x, p, "b", ji::kNonNegative, v.power.b);
   });
   return v;
 }
 
 Task read_task(const json& j, const std::string& path) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kTaskKeys);  // typos first, whatever the kind
+  ji::as_object(j, path, kTaskKeys);  // typos first, whatever the kind
   Task t;
   if_present(j, path, "kind", [&](const json& x, const std::string& p) {
     t.kind = static_cast<TaskKind>(ji::get_choice(x, p, {"point", "line", "area", "loiter"}));
@@ -334,57 +336,48 @@ Task read_task(const json& j, const std::string& path) {
     case TaskKind::Area: ji::check_keys(j, path, kAreaKeys, " for an area task"); break;
     case TaskKind::Loiter: ji::check_keys(j, path, kLoiterKeys, " for a loiter task"); break;
   }
-  t.id = ji::get_string(ji::require(j, path, "id"), member(path, "id"));
-  if_present(j, path, "description", [](const json& x, const std::string& p) { ji::get_string(x, p); });
+  t.id = read_id_and_description(j, path);
   switch (t.kind) {
-    case TaskKind::Point: t.position = ji::get_point(ji::require(j, path, "position"), member(path, "position")); break;
-    case TaskKind::Line: t.path = ji::get_points(ji::require(j, path, "path"), member(path, "path")); break;
+    case TaskKind::Point: t.position = ji::require_point(j, path, "position"); break;
+    case TaskKind::Line: t.path = ji::require_points(j, path, "path"); break;
     case TaskKind::Area:
-      t.polygon = ji::get_points(ji::require(j, path, "polygon"), member(path, "polygon"));
-      t.swath = ji::get_number(ji::require(j, path, "swath"), member(path, "swath"), ji::kPositive);
+      t.polygon = ji::require_points(j, path, "polygon");
+      t.swath = ji::require_number(j, path, "swath", ji::kPositive);
       break;
     case TaskKind::Loiter:
-      t.position = ji::get_point(ji::require(j, path, "position"), member(path, "position"));
-      t.radius = ji::get_number(ji::require(j, path, "radius"), member(path, "radius"), ji::kNonNegative);
+      t.position = ji::require_point(j, path, "position");
+      t.radius = ji::require_number(j, path, "radius", ji::kNonNegative);
       break;
   }
-  if_present(j, path, "duration", [&](const json& x, const std::string& p) { t.duration = ji::get_number(x, p, ji::kNonNegative); });
+  ji::read_number(j, path, "duration", ji::kNonNegative, t.duration);
   if_present(j, path, "vehicles", [&](const json& x, const std::string& p) {
     ji::as_array(x, p);
     // In the Task struct an empty list means "all"; in the file that is
     // said by leaving the key out, so an explicit [] is a mistake.
     if (x.empty()) fail(p, "no vehicle may fly this task");
-    for (std::size_t k = 0; k < x.size(); ++k) t.vehicles.push_back(ji::get_string(x[k], element(p, k)));
+    t.vehicles = ji::read_list(x, p, ji::get_string);
   });
   return t;
 }
 
 Zone read_zone(const json& j, const std::string& path) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kZoneKeys);
+  ji::as_object(j, path, kZoneKeys);
   Zone z;
-  z.id = ji::get_string(ji::require(j, path, "id"), member(path, "id"));
-  if_present(j, path, "description", [](const json& x, const std::string& p) { ji::get_string(x, p); });
-  z.polygon = ji::get_points(ji::require(j, path, "polygon"), member(path, "polygon"));
+  z.id = read_id_and_description(j, path);
+  z.polygon = ji::require_points(j, path, "polygon");
   return z;
 }
 
 Scenario from_json(const json& j) {
-  if (!j.is_object()) fail("", fmt::format("expected a JSON object (the scenario), got {}", ji::describe(j)));
-  ji::check_keys(j, "", kTopKeys);
+  ji::as_document(j, "the scenario", kTopKeys);
   Scenario s;
-  s.name = ji::get_string(ji::require(j, "", "name"), "name");
+  s.name = ji::require_string(j, "", "name");
   if_present(j, "", "description", [](const json& x, const std::string& p) { ji::get_string(x, p); });
-  const json& vehicles = ji::as_array(ji::require(j, "", "vehicles"), "vehicles");
-  for (std::size_t i = 0; i < vehicles.size(); ++i) s.vehicles.push_back(read_vehicle(vehicles[i], element("vehicles", i)));
-  const json& tasks = ji::as_array(ji::require(j, "", "tasks"), "tasks");
-  for (std::size_t i = 0; i < tasks.size(); ++i) s.tasks.push_back(read_task(tasks[i], element("tasks", i)));
-  if_present(j, "", "keep_out", [&](const json& x, const std::string& p) {
-    ji::as_array(x, p);
-    for (std::size_t i = 0; i < x.size(); ++i) s.keep_out.push_back(read_zone(x[i], element(p, i)));
-  });
-  if_present(j, "", "zone_padding", [&](const json& x, const std::string& p) { s.zone_padding = ji::get_number(x, p, ji::kNonNegative); });
-  s.spec = ji::get_string(ji::require(j, "", "spec"), "spec");
+  s.vehicles = ji::read_list(ji::require(j, "", "vehicles"), "vehicles", read_vehicle);
+  s.tasks = ji::read_list(ji::require(j, "", "tasks"), "tasks", read_task);
+  if_present(j, "", "keep_out", [&](const json& x, const std::string& p) { s.keep_out = ji::read_list(x, p, read_zone); });
+  ji::read_number(j, "", "zone_padding", ji::kNonNegative, s.zone_padding);
+  s.spec = ji::require_string(j, "", "spec");
   if_present(j, "", "objective", [&](const json& x, const std::string& p) {
     s.objective = static_cast<CostKind>(ji::get_choice(x, p, {"cumulative", "minmax"}));
   });
@@ -395,11 +388,10 @@ Scenario from_json(const json& j) {
     s.travel = static_cast<TravelModel>(ji::get_choice(x, p, {"auto", "euclid", "visibility", "dubins"}));
   });
   if_present(j, "", "origin", [&](const json& x, const std::string& p) {
-    ji::as_object(x, p);
-    ji::check_keys(x, p, kOriginKeys);
-    s.origin_lat = ji::get_number(ji::require(x, p, "lat"), member(p, "lat"), kLatitude);
-    s.origin_lon = ji::get_number(ji::require(x, p, "lon"), member(p, "lon"), kLongitude);
-    if_present(x, p, "alt", [&](const json& y, const std::string& q) { s.origin_alt = ji::get_number(y, q, ji::kFinite); });
+    ji::as_object(x, p, kOriginKeys);
+    s.origin_lat = ji::require_number(x, p, "lat", kLatitude);
+    s.origin_lon = ji::require_number(x, p, "lon", kLongitude);
+    ji::read_number(x, p, "alt", ji::kFinite, s.origin_alt);
   });
   return s;
 }

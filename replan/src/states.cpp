@@ -21,16 +21,14 @@ const ji::Keys kTopKeys = {"vehicles"};
 const ji::Keys kStateKeys = {"id", "position", "time", "heading", "lost"};
 
 States from_json(const json& j, const std::string& source) {
-  if (!j.is_object()) ji::fail("", fmt::format("expected a JSON object (vehicle states), got {}", ji::describe(j)));
-  ji::check_keys(j, "", kTopKeys);
+  ji::as_document(j, "vehicle states", kTopKeys);
   States s;
   s.source = source;
   const json& list = ji::as_array(ji::require(j, "", "vehicles"), "vehicles");
   std::unordered_map<std::string, std::string> seen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = ji::element("vehicles", i);
-    const json& o = ji::as_object(list[i], path);
-    ji::check_keys(o, path, kStateKeys);
+    const json& o = ji::as_object(list[i], path, kStateKeys);
     VehicleState v;
     v.where = path;
     const std::string id_path = ji::member(path, "id");
@@ -41,8 +39,8 @@ States from_json(const json& j, const std::string& source) {
     auto [it, fresh] = seen.emplace(v.id, id_path);
     if (!fresh) ji::fail(id_path, fmt::format("duplicate id {} (also {})", ji::quote(v.id), it->second));
     if (const json* x = ji::find(o, "position")) v.position = ji::get_point(*x, ji::member(path, "position"));
-    if (const json* x = ji::find(o, "time")) v.time = ji::get_number(*x, ji::member(path, "time"), ji::kNonNegative);
-    if (const json* x = ji::find(o, "heading")) v.heading = ji::get_number(*x, ji::member(path, "heading"));
+    ji::read_number(o, path, "time", ji::kNonNegative, v.time);
+    ji::read_number(o, path, "heading", ji::kFinite, v.heading);
     if (const json* x = ji::find(o, "lost")) v.lost = ji::get_bool(*x, ji::member(path, "lost"));
     if (!v.lost && !v.position && !v.time && !v.heading)
       ji::fail(path, "expected \"position\", \"time\", \"heading\" or \"lost\": true (a state with none says nothing)");

@@ -48,19 +48,12 @@ const ji::Keys kItemKeys = {"task", "vehicle", "atom", "option", "arrive", "star
 const ji::Keys kWaypointKeys = {"x", "y", "t", "kind", "task"};
 const ji::Keys kWaypointKinds = {"travel", "task", "loiter"};
 
-template <class F>
-void if_present(const json& obj, const std::string& path, const char* key, F&& read) {
-  if (const json* v = ji::find(obj, key)) read(*v, member(path, key));
-}
+using ji::if_present;
 
 // A non-empty string.
 std::string id(const json& j, const std::string& path, const char* what) {
   if (!j.is_string() || j.get_ref<const std::string&>().empty()) fail(path, fmt::format("expected {}, got {}", what, ji::describe(j)));
   return j.get<std::string>();
-}
-
-double number(const json& obj, const std::string& path, const char* key) {
-  return ji::get_number(ji::require(obj, path, key), member(path, key), ji::kFinite);
 }
 
 // A cost or bound: a finite number, or null for +infinity.
@@ -78,8 +71,7 @@ J bound_json(double v) {
 }
 
 ScheduledObjective read_item(const json& j, const std::string& path, const std::string& vehicle) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kItemKeys);
+  ji::as_object(j, path, kItemKeys);
   ScheduledObjective o;
   o.vehicle = vehicle;
   o.task = id(ji::require(j, path, "task"), member(path, "task"), "a task id");
@@ -90,22 +82,21 @@ ScheduledObjective read_item(const json& j, const std::string& path, const std::
   });
   if_present(j, path, "atom", [&](const json& x, const std::string& p) { o.atom = ji::get_int(x, p, 0); });
   if_present(j, path, "option", [&](const json& x, const std::string& p) { o.option = ji::get_int(x, p, 0); });
-  o.start = number(j, path, "start");
-  o.end = number(j, path, "end");
+  o.start = ji::require_number(j, path, "start");
+  o.end = ji::require_number(j, path, "end");
   o.arrive = o.start;
-  if_present(j, path, "arrive", [&](const json& x, const std::string& p) { o.arrive = ji::get_number(x, p); });
+  ji::read_number(j, path, "arrive", ji::kFinite, o.arrive);
   o.loiter = o.start - o.arrive;
-  if_present(j, path, "loiter", [&](const json& x, const std::string& p) { o.loiter = ji::get_number(x, p); });
+  ji::read_number(j, path, "loiter", ji::kFinite, o.loiter);
   return o;
 }
 
 Waypoint read_waypoint(const json& j, const std::string& path) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kWaypointKeys);
+  ji::as_object(j, path, kWaypointKeys);
   Waypoint w;
-  w.x = number(j, path, "x");
-  w.y = number(j, path, "y");
-  w.t = number(j, path, "t");
+  w.x = ji::require_number(j, path, "x");
+  w.y = ji::require_number(j, path, "y");
+  w.t = ji::require_number(j, path, "t");
   const std::string kind_path = member(path, "kind");
   w.kind = std::string(*(kWaypointKinds.begin() + ji::get_choice(ji::require(j, path, "kind"), kind_path, kWaypointKinds)));
   if_present(j, path, "task", [&](const json& x, const std::string& p) { w.task = ji::get_string(x, p); });
@@ -114,27 +105,22 @@ Waypoint read_waypoint(const json& j, const std::string& path) {
 }
 
 VehiclePlan read_vehicle(const json& j, const std::string& path) {
-  ji::as_object(j, path);
-  ji::check_keys(j, path, kVehicleKeys);
+  ji::as_object(j, path, kVehicleKeys);
   VehiclePlan v;
   v.id = id(ji::require(j, path, "id"), member(path, "id"), "a vehicle id");
-  v.completion = number(j, path, "completion");
-  const std::string spath = member(path, "schedule");
-  const json& schedule = ji::as_array(ji::require(j, path, "schedule"), spath);
-  for (std::size_t i = 0; i < schedule.size(); ++i) v.schedule.push_back(read_item(schedule[i], element(spath, i), v.id));
-  if_present(j, path, "waypoints", [&](const json& x, const std::string& p) {
-    ji::as_array(x, p);
-    for (std::size_t i = 0; i < x.size(); ++i) v.waypoints.push_back(read_waypoint(x[i], element(p, i)));
-  });
+  v.completion = ji::require_number(j, path, "completion");
+  v.schedule = ji::read_list(ji::require(j, path, "schedule"), member(path, "schedule"),
+                             [&](const json& x, const std::string& p) { return read_item(x, p, v.id); });
+  if_present(j, path, "waypoints",
+             [&](const json& x, const std::string& p) { v.waypoints = ji::read_list(x, p, read_waypoint); });
   return v;
 }
 
 Plan from_json(const json& j) {
-  if (!j.is_object()) fail("", fmt::format("expected a JSON object (the plan), got {}", ji::describe(j)));
-  ji::check_keys(j, "", kPlanKeys);
+  ji::as_document(j, "the plan", kPlanKeys);
   Plan p;
-  p.scenario = ji::get_string(ji::require(j, "", "scenario"), "scenario");
-  p.spec = ji::get_string(ji::require(j, "", "spec"), "spec");
+  p.scenario = ji::require_string(j, "", "scenario");
+  p.spec = ji::require_string(j, "", "spec");
   p.objective = static_cast<mission::CostKind>(ji::get_choice(ji::require(j, "", "objective"), "objective", {"cumulative", "minmax"}));
   if_present(j, "", "dot", [&](const json& x, const std::string& q) {
     p.dot = static_cast<mission::DotSemantics>(ji::get_choice(x, q, {"completion", "assignment"}));

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -157,6 +158,21 @@ inline const json& as_object(const json& j, const std::string& path) {
   return j;
 }
 
+// An object with no keys outside `allowed` (check_keys).
+inline const json& as_object(const json& j, const std::string& path, Keys allowed) {
+  as_object(j, path);
+  check_keys(j, path, allowed);
+  return j;
+}
+
+// The top-level object of a file holding `what` ("the plan"), with no keys
+// outside `allowed`.
+inline const json& as_document(const json& j, const char* what, Keys allowed) {
+  if (!j.is_object()) fail("", fmt::format("expected a JSON object ({}), got {}", what, describe(j)));
+  check_keys(j, "", allowed);
+  return j;
+}
+
 inline const json& as_array(const json& j, const std::string& path) {
   if (!j.is_array()) fail(path, fmt::format("expected an array, got {}", describe(j)));
   return j;
@@ -235,6 +251,43 @@ inline std::size_t get_choice(const json& j, const std::string& path, Keys names
     if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   }
   fail(path, fmt::format("expected one of {}, got {}", list, describe(j)));
+}
+
+// ---------------------------------------------------------------- members
+// The getters above applied to a member of `obj`, with the member's path
+// (`path.key`) in their errors.
+
+// Optional members: calls `read` with the value and its path when present.
+template <class F>
+void if_present(const json& obj, const std::string& path, const char* key, F&& read) {
+  if (const json* v = find(obj, key)) read(*v, member(path, key));
+}
+
+inline std::string require_string(const json& obj, const std::string& path, const char* key) {
+  return get_string(require(obj, path, key), member(path, key));
+}
+inline double require_number(const json& obj, const std::string& path, const char* key,
+                             const NumberRule& rule = kFinite) {
+  return get_number(require(obj, path, key), member(path, key), rule);
+}
+inline Point require_point(const json& obj, const std::string& path, const char* key) {
+  return get_point(require(obj, path, key), member(path, key));
+}
+inline std::vector<Point> require_points(const json& obj, const std::string& path, const char* key) {
+  return get_points(require(obj, path, key), member(path, key));
+}
+// An array, each element read by `read(element, its path)`.
+template <class F>
+auto read_list(const json& j, const std::string& path, F&& read) {
+  as_array(j, path);
+  std::vector<std::decay_t<decltype(read(j, path))>> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(read(j[i], element(path, i)));
+  return out;
+}
+// An optional number: `out` is set when the member is present (else kept).
+template <class T>
+void read_number(const json& obj, const std::string& path, const char* key, const NumberRule& rule, T& out) {
+  if_present(obj, path, key, [&](const json& x, const std::string& p) { out = get_number(x, p, rule); });
 }
 
 // ---------------------------------------------------------------- text
