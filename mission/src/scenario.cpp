@@ -362,10 +362,8 @@ Task read_task(const json& j, const std::string& path) {
 
 Zone read_zone(const json& j, const std::string& path) {
   ji::as_object(j, path, kZoneKeys);
-  Zone z;
-  z.id = read_id_and_description(j, path);
-  z.polygon = ji::require_points(j, path, "polygon");
-  return z;
+  // Braced initialization reads the members in this order.
+  return Zone{.id = read_id_and_description(j, path), .polygon = ji::require_points(j, path, "polygon")};
 }
 
 Scenario from_json(const json& j) {
