@@ -200,19 +200,10 @@ struct Builder {
       case Op::Alt: {
         for (const Term& k : t.kids)
           if (any_started(k, past)) return restrict(k);  // the choice is made
-        Term node = shell(t, Op::Alt);
-        node.op_locs = t.op_locs;
-        for (const Term& k : t.kids)
-          if (auto r = restrict(k)) node.kids.push_back(std::move(*r));
-        return collapse(std::move(node));
+        return restrict_kids(t, Op::Alt, true);
       }
-      case Op::Par: {
-        Term node = shell(t, Op::Par);
-        node.op_locs = t.op_locs;
-        for (const Term& k : t.kids)
-          if (auto r = restrict(k)) node.kids.push_back(std::move(*r));
-        return collapse(std::move(node));
-      }
+      case Op::Par:
+        return restrict_kids(t, Op::Par, true);
       case Op::Seq: {
         Term node = shell(t, Op::Seq);
         for (std::size_t i = 0; i < t.kids.size(); ++i) {
@@ -224,24 +215,25 @@ struct Builder {
         return collapse(std::move(node));
       }
       case Op::StartAfter: {
-        if (!any_started(t.kids.front(), past)) {
-          // Nothing of it has started (the later operands wait for the first).
-          Term node = shell(t, Op::StartAfter);
-          node.op_locs = t.op_locs;
-          for (const Term& k : t.kids)
-            if (auto r = restrict(k)) node.kids.push_back(std::move(*r));
-          return collapse(std::move(node));
-        }
+        // Nothing of it has started: the later operands wait for the first.
+        if (!any_started(t.kids.front(), past)) return restrict_kids(t, Op::StartAfter, true);
         // The first operand has started: the others are free (as spec::step).
-        Term node = shell(t, Op::Par);
-        for (const Term& k : t.kids)
-          if (auto r = restrict(k)) node.kids.push_back(std::move(*r));
-        return collapse(std::move(node));
+        return restrict_kids(t, Op::Par, false);
       }
       case Op::Sync:
         return restrict_sync(t);
     }
     return std::nullopt;
+  }
+
+  // A node of `op` over t's kids restricted (a kid with nothing left is
+  // dropped), collapsed; with `keep_locs` it keeps t's operator locations.
+  std::optional<Term> restrict_kids(const Term& t, Op op, bool keep_locs) {
+    Term node = shell(t, op);
+    if (keep_locs) node.op_locs = t.op_locs;
+    for (const Term& k : t.kids)
+      if (auto r = restrict(k)) node.kids.push_back(std::move(*r));
+    return collapse(std::move(node));
   }
 
   std::optional<Term> restrict_sync(const Term& t) {

@@ -173,19 +173,11 @@ class Lexer {
     if (pos_ >= text_.size()) return Token{Tok::End, {}, last_end_};
     char c = text_[pos_];
     char n = pos_ + 1 < text_.size() ? text_[pos_ + 1] : '\0';
+    static constexpr std::pair<char, Tok> kPunctuation[] = {{'(', Tok::LParen},   {')', Tok::RParen}, {'[', Tok::LBracket},
+                                                            {']', Tok::RBracket}, {',', Tok::Comma},  {'@', Tok::At}};
+    for (const auto& [ch, kind] : kPunctuation)
+      if (c == ch) return make(kind, 1);
     switch (c) {
-      case '(':
-        return make(Tok::LParen, 1);
-      case ')':
-        return make(Tok::RParen, 1);
-      case '[':
-        return make(Tok::LBracket, 1);
-      case ']':
-        return make(Tok::RBracket, 1);
-      case ',':
-        return make(Tok::Comma, 1);
-      case '@':
-        return make(Tok::At, 1);
       case '+':
         return uxas_ && n == '(' ? make(Tok::AltOpen, 2) : make(Tok::Plus, 1);
       case '.':

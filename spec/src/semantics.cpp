@@ -135,42 +135,46 @@ Step step_term(const Term& t, int a) {
   return not_enabled();
 }
 
-void collect_enabled(const Term& t, std::vector<int>& out) {
+// The parts of a term that can move first: every kid of `+` and `||`, the
+// first kid of `.`, `S` and `~`. `take(u)` is offered each part, outermost
+// first; where it returns true (it has taken u's moves) the walk does not
+// go below u. Atoms are always taken.
+template <class Take>
+void walk_front(const Term& t, Take&& take) {
+  if (take(t)) return;
   switch (t.op) {
     case Op::Atom:
-      out.push_back(t.atom);
       return;
     case Op::Alt:
     case Op::Par:
-      for (const Term& k : t.kids) collect_enabled(k, out);
+      for (const Term& k : t.kids) walk_front(k, take);
       return;
     case Op::Seq:
     case Op::Sync:
     case Op::StartAfter:
-      if (!t.kids.empty()) collect_enabled(t.kids[0], out);
+      if (!t.kids.empty()) walk_front(t.kids[0], take);
       return;
   }
 }
 
+void collect_enabled(const Term& t, std::vector<int>& out) {
+  walk_front(t, [&](const Term& u) {
+    if (u.op != Op::Atom) return false;
+    out.push_back(u.atom);
+    return true;
+  });
+}
+
 void collect_moves(const Term& t, std::vector<Move>& out) {
-  if (t.pending_sync) {
-    for (std::vector<int>& s : initial_sets(t)) out.push_back(Move{std::move(s), true});
-    return;
-  }
-  switch (t.op) {
-    case Op::Atom:
-      out.push_back(Move{{t.atom}, false});
-      return;
-    case Op::Alt:
-    case Op::Par:
-      for (const Term& k : t.kids) collect_moves(k, out);
-      return;
-    case Op::Seq:
-    case Op::Sync:
-    case Op::StartAfter:
-      if (!t.kids.empty()) collect_moves(t.kids[0], out);
-      return;
-  }
+  walk_front(t, [&](const Term& u) {
+    if (u.pending_sync) {
+      for (std::vector<int>& s : initial_sets(u)) out.push_back(Move{std::move(s), true});
+      return true;
+    }
+    if (u.op != Op::Atom) return false;
+    out.push_back(Move{{u.atom}, false});
+    return true;
+  });
 }
 
 }  // namespace
@@ -191,25 +195,29 @@ std::optional<State> step(const State& s, int atom) {
 
 bool terminated(const State& s) { return !s.has_value(); }
 
-bool is_trace(const Term& t, const std::vector<int>& trace) {
+namespace {
+
+// The state after `trace` from t; nullopt when a step is not enabled.
+Step run(const Term& t, const std::vector<int>& trace) {
   State s = t;
   for (int a : trace) {
     Step r = step(s, a);
-    if (!r) return false;
+    if (!r) return not_enabled();
     s = std::move(*r);
   }
-  return terminated(s);
+  return Step{std::in_place, std::move(s)};
+}
+
+}  // namespace
+
+bool is_trace(const Term& t, const std::vector<int>& trace) {
+  const Step r = run(t, trace);
+  return r && terminated(*r);
 }
 
 bool is_partial_trace(const Term& t, const std::vector<int>& trace) {
   // Every residual can still terminate, so each enabled prefix extends.
-  State s = t;
-  for (int a : trace) {
-    Step r = step(s, a);
-    if (!r) return false;
-    s = std::move(*r);
-  }
-  return true;
+  return run(t, trace).has_value();
 }
 
 std::vector<Move> moves(const State& s) {
