@@ -13,7 +13,10 @@ namespace spaplan::render {
 namespace {
 
 using detail::Attrs;
+using detail::box;
+using detail::cat;
 using detail::num;
+using detail::segment;
 
 constexpr double kMargin = 16;
 constexpr double kTitleH = 56;
@@ -37,6 +40,15 @@ Attrs halo(Attrs a) {
   a.push_back({"paint-order", "stroke"});
   return a;
 }
+
+// The bars' looks: in the vehicle's colour in the rows, grey in the legend.
+Attrs travel_look(const std::string& colour) { return {{"fill", colour}, {"fill-opacity", "0.5"}}; }
+Attrs loiter_look(const std::string& colour) { return {{"fill", "url(#loiter-hatch)"}, {"stroke", colour}}; }
+Attrs task_look(const std::string& colour) {
+  return {{"fill", colour}, {"stroke", "#000000"}, {"stroke-width", "0.6"}};
+}
+const Attrs kSyncLook = {{"stroke", "#000000"}, {"stroke-width", "1.4"}, {"stroke-dasharray", "6 4"}};
+
 // Where things go: the time axis (from the mission start, or an earlier
 // vehicle start, to the last end, ending on a tick) and the plot's boxes.
 struct Frame {
@@ -110,32 +122,19 @@ void draw_axis(detail::SvgWriter& w, const Frame& f, int nveh) {
   auto X = [&](double t) { return f.X(t); };
   w.open("g", {{"id", "axis"}, {"font-size", "11"}});
   for (int r = 0; r < nveh; ++r)
-    w.leaf("rect", {{"x", num(x0)},
-                    {"y", num(rows_y + r * rh)},
-                    {"width", num(plot_w)},
-                    {"height", num(rh)},
-                    {"fill", r % 2 ? "#FFFFFF" : "#F3F3F3"}});
+    w.leaf("rect",
+           cat(box(num(x0), num(rows_y + r * rh), num(plot_w), num(rh)), {{"fill", r % 2 ? "#FFFFFF" : "#F3F3F3"}}));
   const long long nticks = std::llround((t1 - t0) / unit / step);
   for (long long k = 0; k <= nticks; ++k) {
     const double tu = t0 / unit + static_cast<double>(k) * step;
     const double x = X(tu * unit);
-    w.leaf("line", {{"class", "grid"},
-                    {"x1", num(x)},
-                    {"y1", num(rows_y)},
-                    {"x2", num(x)},
-                    {"y2", num(axis_y)},
-                    {"stroke", "#DDDDDD"},
-                    {"stroke-width", "1"}});
-    w.leaf("line", {{"class", "tick"},
-                    {"x1", num(x)},
-                    {"y1", num(axis_y)},
-                    {"x2", num(x)},
-                    {"y2", num(axis_y + 5)},
-                    {"stroke", "#000000"}});
+    w.leaf("line", cat({{"class", "grid"}}, segment(num(x), num(rows_y), num(x), num(axis_y)),
+                       {{"stroke", "#DDDDDD"}, {"stroke-width", "1"}}));
+    w.leaf("line",
+           cat({{"class", "tick"}}, segment(num(x), num(axis_y), num(x), num(axis_y + 5)), {{"stroke", "#000000"}}));
     w.text(tick_label(tu, step), {{"x", num(x)}, {"y", num(axis_y + 17)}, {"text-anchor", "middle"}});
   }
-  w.leaf("line",
-         {{"x1", num(x0)}, {"y1", num(axis_y)}, {"x2", num(x0 + plot_w)}, {"y2", num(axis_y)}, {"stroke", "#000000"}});
+  w.leaf("line", cat(segment(num(x0), num(axis_y), num(x0 + plot_w), num(axis_y)), {{"stroke", "#000000"}}));
   w.text(minutes ? "time (min)" : "time (s)",
          {{"x", num(x0 + plot_w / 2)}, {"y", num(axis_y + 33)}, {"text-anchor", "middle"}, {"font-size", "12"}});
   w.close();
@@ -153,7 +152,7 @@ void draw_rows(detail::SvgWriter& w, const mission::Mission& m, const schedule::
     const std::string colour = vehicle_colour(v);
     const double cy = rows_y + r * rh + rh / 2;
     w.open("g", {{"class", "row"}, {"data-vehicle", vp.id}});
-    w.leaf("rect", {{"x", num(kMargin)}, {"y", num(cy - 6)}, {"width", "10"}, {"height", "12"}, {"fill", colour}});
+    w.leaf("rect", cat(box(num(kMargin), num(cy - 6), "10", "12"), {{"fill", colour}}));
     w.text(vp.id, {{"class", "row-label"},
                    {"x", num(kMargin + 16)},
                    {"y", num(cy + 4)},
@@ -163,34 +162,18 @@ void draw_rows(detail::SvgWriter& w, const mission::Mission& m, const schedule::
     const double task_h = std::min(20.0, rh - 12), loiter_h = task_h * 0.7, travel_h = 6;
     for (const auto& so : vp.schedule) {
       if (so.arrive > prev + 1e-9)
-        w.leaf("rect", {{"class", "bar travel"},
-                        {"x", num(X(prev))},
-                        {"y", num(cy - travel_h / 2)},
-                        {"width", num(X(so.arrive) - X(prev))},
-                        {"height", num(travel_h)},
-                        {"fill", colour},
-                        {"fill-opacity", "0.5"}});
+        w.leaf("rect", cat({{"class", "bar travel"}},
+                           box(num(X(prev)), num(cy - travel_h / 2), num(X(so.arrive) - X(prev)), num(travel_h)),
+                           travel_look(colour)));
       if (so.start > so.arrive + 1e-9)
-        w.leaf("rect", {{"class", "bar loiter"},
-                        {"data-task", so.task},
-                        {"x", num(X(so.arrive))},
-                        {"y", num(cy - loiter_h / 2)},
-                        {"width", num(X(so.start) - X(so.arrive))},
-                        {"height", num(loiter_h)},
-                        {"fill", "url(#loiter-hatch)"},
-                        {"stroke", colour},
-                        {"stroke-width", "1.2"}});
+        w.leaf("rect",
+               cat({{"class", "bar loiter"}, {"data-task", so.task}},
+                   box(num(X(so.arrive)), num(cy - loiter_h / 2), num(X(so.start) - X(so.arrive)), num(loiter_h)),
+                   loiter_look(colour), {{"stroke-width", "1.2"}}));
       // Zero-length tasks still get a visible sliver.
       const double bx = X(so.start), bw = std::max(X(so.end) - bx, 2.0);
-      w.leaf("rect", {{"class", "bar task"},
-                      {"data-task", so.task},
-                      {"x", num(bx)},
-                      {"y", num(cy - task_h / 2)},
-                      {"width", num(bw)},
-                      {"height", num(task_h)},
-                      {"fill", colour},
-                      {"stroke", "#000000"},
-                      {"stroke-width", "0.6"}});
+      w.leaf("rect", cat({{"class", "bar task"}, {"data-task", so.task}},
+                         box(num(bx), num(cy - task_h / 2), num(bw), num(task_h)), task_look(colour)));
       // Inside the bar when it fits, else small above it.
       const bool fits = detail::text_width(so.task, 11) + 4 <= bw;
       Attrs la{{"class", "bar-label"},           {"data-task", so.task},
@@ -215,14 +198,7 @@ void draw_sync(detail::SvgWriter& w, const schedule::Problem& p, const schedule:
   w.open("g", {{"id", "sync"}});
   for (const auto& si : sync_instants(p, plan)) {
     const double x = f.X(si.time);
-    w.leaf("line", {{"class", "sync"},
-                    {"x1", num(x)},
-                    {"y1", num(rows_y - 4)},
-                    {"x2", num(x)},
-                    {"y2", num(axis_y)},
-                    {"stroke", "#000000"},
-                    {"stroke-width", "1.4"},
-                    {"stroke-dasharray", "6 4"}});
+    w.leaf("line", cat({{"class", "sync"}}, segment(num(x), num(rows_y - 4), num(x), num(axis_y)), kSyncLook));
     w.text("S", {{"class", "sync-label"},
                  {"x", num(x)},
                  {"y", num(rows_y - 7)},
@@ -238,39 +214,19 @@ void draw_legend(detail::SvgWriter& w, const Frame& f) {
   const double y = f.axis_y + kAxisH + 14;
   double x = f.x0;
   w.open("g", {{"id", "legend"}, {"font-size", "12"}});
-  w.leaf("rect", {{"x", num(x)},
-                  {"y", num(y - 7)},
-                  {"width", "28"},
-                  {"height", "6"},
-                  {"fill", "#777777"},
-                  {"fill-opacity", "0.5"}});
-  w.text("travel", {{"x", num(x + 34)}, {"y", num(y)}});
-  x += 100;
-  w.leaf("rect", {{"x", num(x)},
-                  {"y", num(y - 11)},
-                  {"width", "28"},
-                  {"height", "14"},
-                  {"fill", "url(#loiter-hatch)"},
-                  {"stroke", "#555555"}});
-  w.text("loiter", {{"x", num(x + 34)}, {"y", num(y)}});
-  x += 100;
-  w.leaf("rect", {{"x", num(x)},
-                  {"y", num(y - 13)},
-                  {"width", "28"},
-                  {"height", "18"},
-                  {"fill", "#777777"},
-                  {"stroke", "#000000"},
-                  {"stroke-width", "0.6"}});
-  w.text("task", {{"x", num(x + 34)}, {"y", num(y)}});
-  x += 100;
-  w.leaf("line", {{"x1", num(x + 14)},
-                  {"y1", num(y - 14)},
-                  {"x2", num(x + 14)},
-                  {"y2", num(y + 4)},
-                  {"stroke", "#000000"},
-                  {"stroke-width", "1.4"},
-                  {"stroke-dasharray", "6 4"}});
-  w.text("S: synchronized start", {{"x", num(x + 34)}, {"y", num(y)}});
+  // Each entry: its symbol at x, the text after it, the next entry 100 px on.
+  auto entry = [&](const char* text) {
+    w.text(text, {{"x", num(x + 34)}, {"y", num(y)}});
+    x += 100;
+  };
+  w.leaf("rect", cat(box(num(x), num(y - 7), "28", "6"), travel_look("#777777")));
+  entry("travel");
+  w.leaf("rect", cat(box(num(x), num(y - 11), "28", "14"), loiter_look("#555555")));
+  entry("loiter");
+  w.leaf("rect", cat(box(num(x), num(y - 13), "28", "18"), task_look("#777777")));
+  entry("task");
+  w.leaf("line", cat(segment(num(x + 14), num(y - 14), num(x + 14), num(y + 4)), kSyncLook));
+  entry("S: synchronized start");
   w.close();
 }
 

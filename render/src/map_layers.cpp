@@ -10,13 +10,8 @@ void MapPainter::zones() {
   w.open("g", {{"id", "zones"}});
   for (const auto& z : sc.keep_out) {
     std::string pts = detail::points_attr(to_px(f, z.polygon));
-    w.leaf("polygon", {{"class", "keep-out"},
-                       {"data-zone", z.id},
-                       {"points", pts},
-                       {"fill", "#E03030"},
-                       {"fill-opacity", "0.15"},
-                       {"stroke", kZoneInk},
-                       {"stroke-width", "1.5"}});
+    w.leaf("polygon",
+           cat({{"class", "keep-out"}, {"data-zone", z.id}, {"points", pts}}, kZoneLook, {{"stroke-width", "1.5"}}));
     w.leaf("polygon", {{"class", "keep-out-hatch"}, {"points", pts}, {"fill", "url(#hatch)"}, {"stroke", "none"}});
   }
   w.close();
@@ -31,13 +26,10 @@ void MapPainter::tasks() {
     const auto& task = m.task(t);
     switch (task.kind) {
       case TaskKind::Area: {
-        w.leaf("polygon", {{"class", "task task-area"},
-                           {"data-task", task.id},
-                           {"points", detail::points_attr(to_px(f, task.polygon))},
-                           {"fill", "#8C8C8C"},
-                           {"fill-opacity", "0.25"},
-                           {"stroke", "#555555"},
-                           {"stroke-width", "1.2"}});
+        w.leaf("polygon", cat({{"class", "task task-area"},
+                               {"data-task", task.id},
+                               {"points", detail::points_attr(to_px(f, task.polygon))}},
+                              kAreaLook, {{"stroke-width", "1.2"}}));
         // The sweep flown (or the first option when nobody flies it), thin
         // under the route, so the lanes show even where the route is on top.
         const mission::TaskOption* op = nullptr;
@@ -56,26 +48,19 @@ void MapPainter::tasks() {
       }
       case TaskKind::Line:
         lab.soft_block(to_px(f, task.path));
-        w.leaf("polyline", {{"class", "task task-line"},
-                            {"data-task", task.id},
-                            {"points", detail::points_attr(to_px(f, task.path))},
-                            {"fill", "none"},
-                            {"stroke", "#555555"},
-                            {"stroke-width", "5"},
-                            {"stroke-opacity", "0.35"},
-                            {"stroke-linecap", "round"},
-                            {"stroke-linejoin", "round"}});
+        w.leaf("polyline", cat({{"class", "task task-line"},
+                                {"data-task", task.id},
+                                {"points", detail::points_attr(to_px(f, task.path))},
+                                {"fill", "none"}},
+                               kLineTaskLook, {{"stroke-linecap", "round"}, {"stroke-linejoin", "round"}}));
         break;
       case TaskKind::Loiter:
-        w.leaf("circle", {{"class", "task task-loiter"},
-                          {"data-task", task.id},
-                          {"cx", num(f(task.position).x)},
-                          {"cy", num(f(task.position).y)},
-                          {"r", num(std::max(task.radius * s, 4.0))},
-                          {"fill", "none"},
-                          {"stroke", "#555555"},
-                          {"stroke-width", "1.5"},
-                          {"stroke-dasharray", "5 3"}});
+        w.leaf("circle", cat({{"class", "task task-loiter"},
+                              {"data-task", task.id},
+                              {"cx", num(f(task.position).x)},
+                              {"cy", num(f(task.position).y)},
+                              {"r", num(std::max(task.radius * s, 4.0))}},
+                             kLoiterTaskLook, {{"stroke-dasharray", "5 3"}}));
         break;
       case TaskKind::Point:
         break;
@@ -109,12 +94,11 @@ void MapPainter::routes() {
     w.open("g", {{"id", "tracks"}, {"fill", "none"}, {"stroke-linejoin", "round"}});
     for (const auto& tr : o.tracks) {
       if (tr.points.size() < 2) continue;
-      w.leaf("path", {{"class", "flown"},
-                      {"data-vehicle", tr.vehicle},
-                      {"d", detail::path_d(to_px(f, tr.points))},
-                      {"stroke", vehicle_colour(std::max(0, m.vehicle_index(tr.vehicle)))},
-                      {"stroke-width", "1.2"},
-                      {"stroke-dasharray", "5 3"}});
+      w.leaf("path", cat({{"class", "flown"},
+                          {"data-vehicle", tr.vehicle},
+                          {"d", detail::path_d(to_px(f, tr.points))},
+                          {"stroke", vehicle_colour(std::max(0, m.vehicle_index(tr.vehicle)))}},
+                         kFlownLook));
     }
     w.close();
   }
@@ -344,16 +328,16 @@ void MapPainter::legend() {
     w.open("g", {{"id", "legend"}, {"font-size", "12"}});
     w.text("Vehicles", {{"x", num(x)}, {"y", num(y)}, {"font-weight", "bold"}});
     y += 20;
+    // Each entry's symbol on its row: a 26 px line, a 22 x 14 px box or a
+    // ring about the same point.
+    auto line_here = [&] { return segment(num(x), num(y - 4), num(x + 26), num(y - 4)); };
+    auto box_here = [&] { return box(num(x + 2), num(y - 11), "22", "14"); };
+    auto ring_here = [&](const char* r) { return Attrs{{"cx", num(x + 13)}, {"cy", num(y - 4)}, {"r", r}}; };
     for (const auto& vp : plan.vehicles) {
       const std::string colour = vehicle_colour(m.vehicle_index(vp.id));
-      w.leaf("line", route_style(m.vehicle_index(vp.id), {{"class", "legend-vehicle"},
-                                                          {"data-vehicle", vp.id},
-                                                          {"x1", num(x)},
-                                                          {"y1", num(y - 4)},
-                                                          {"x2", num(x + 26)},
-                                                          {"y2", num(y - 4)},
-                                                          {"stroke", colour},
-                                                          {"stroke-width", "3"}}));
+      w.leaf("line", route_style(m.vehicle_index(vp.id),
+                                 cat({{"class", "legend-vehicle"}, {"data-vehicle", vp.id}}, line_here(),
+                                     {{"stroke", colour}, {"stroke-width", "3"}})));
       w.text(fmt::format("{}  (done {:.1f} s)", vp.id, vp.completion), {{"x", num(x + 34)}, {"y", num(y)}});
       y += 20;
     }
@@ -375,45 +359,20 @@ void MapPainter::legend() {
       entry("point task");
     }
     if (has[kLine]) {
-      w.leaf("line", {{"x1", num(x)},
-                      {"y1", num(y - 4)},
-                      {"x2", num(x + 26)},
-                      {"y2", num(y - 4)},
-                      {"stroke", "#555555"},
-                      {"stroke-width", "5"},
-                      {"stroke-opacity", "0.35"}});
+      w.leaf("line", cat(line_here(), kLineTaskLook));
       entry("line task");
     }
     if (has[kArea]) {
-      w.leaf("rect", {{"x", num(x + 2)},
-                      {"y", num(y - 11)},
-                      {"width", "22"},
-                      {"height", "14"},
-                      {"fill", "#8C8C8C"},
-                      {"fill-opacity", "0.25"},
-                      {"stroke", "#555555"}});
+      w.leaf("rect", cat(box_here(), kAreaLook));
       entry("area task, sweep");
     }
     if (has[kLoiterTask]) {
-      w.leaf("circle", {{"cx", num(x + 13)},
-                        {"cy", num(y - 4)},
-                        {"r", "7"},
-                        {"fill", "none"},
-                        {"stroke", "#555555"},
-                        {"stroke-width", "1.5"},
-                        {"stroke-dasharray", "3 2"}});
+      w.leaf("circle", cat(ring_here("7"), kLoiterTaskLook, {{"stroke-dasharray", "3 2"}}));
       entry("loiter task");
     }
     if (has[kZone]) {
-      w.leaf("rect", {{"x", num(x + 2)},
-                      {"y", num(y - 11)},
-                      {"width", "22"},
-                      {"height", "14"},
-                      {"fill", "#E03030"},
-                      {"fill-opacity", "0.15"},
-                      {"stroke", kZoneInk}});
-      w.leaf("rect",
-             {{"x", num(x + 2)}, {"y", num(y - 11)}, {"width", "22"}, {"height", "14"}, {"fill", "url(#hatch)"}});
+      w.leaf("rect", cat(box_here(), kZoneLook));
+      w.leaf("rect", cat(box_here(), {{"fill", "url(#hatch)"}}));
       entry("keep-out zone");
     }
     if (has[kLoiter]) {
@@ -429,17 +388,11 @@ void MapPainter::legend() {
       entry("loiter (waiting)");
     }
     if (has[kSync]) {
-      w.leaf("circle", {{"cx", num(x + 13)},
-                        {"cy", num(y - 4)},
-                        {"r", "7"},
-                        {"fill", "none"},
-                        {"stroke", "#000000"},
-                        {"stroke-width", "2.2"}});
+      w.leaf("circle", cat(ring_here("7"), {{"fill", "none"}, {"stroke", "#000000"}, {"stroke-width", "2.2"}}));
       entry("S: synchronized start");
     }
     if (!o.tracks.empty()) {
-      w.leaf("line", {{"x1", num(x)}, {"y1", num(y - 4)}, {"x2", num(x + 26)}, {"y2", num(y - 4)},
-                      {"stroke", "#000000"}, {"stroke-width", "1.2"}, {"stroke-dasharray", "5 3"}});
+      w.leaf("line", cat(line_here(), {{"stroke", "#000000"}}, kFlownLook));
       entry("flown (recorded)");
     }
     w.close();

@@ -19,7 +19,10 @@
 namespace spaplan::render::map_detail {
 
 using detail::Attrs;
+using detail::box;
+using detail::cat;
 using detail::num;
+using detail::segment;
 using detail::P;
 using mission::Point;
 using mission::TaskKind;
@@ -30,6 +33,13 @@ constexpr double kLegendW = 200;  // px of the legend panel
 constexpr double kLabelFont = 12;
 constexpr const char* kTaskInk = "#333333";
 constexpr const char* kZoneInk = "#C00000";
+
+// The looks the map and its legend share (each adds its own to them).
+inline const Attrs kAreaLook = {{"fill", "#8C8C8C"}, {"fill-opacity", "0.25"}, {"stroke", "#555555"}};
+inline const Attrs kLineTaskLook = {{"stroke", "#555555"}, {"stroke-width", "5"}, {"stroke-opacity", "0.35"}};
+inline const Attrs kLoiterTaskLook = {{"fill", "none"}, {"stroke", "#555555"}, {"stroke-width", "1.5"}};
+inline const Attrs kZoneLook = {{"fill", "#E03030"}, {"fill-opacity", "0.15"}, {"stroke", kZoneInk}};
+inline const Attrs kFlownLook = {{"stroke-width", "1.2"}, {"stroke-dasharray", "5 3"}};  // after the stroke
 
 struct Box {
   double x0 = std::numeric_limits<double>::infinity();

@@ -109,15 +109,16 @@ SvgWriter::SvgWriter(double width, double height) {
 
 void SvgWriter::indent() { out_.append(2 * stack_.size(), ' '); }
 
-void SvgWriter::attrs(const Attrs& a) {
+// `<tag` and its attributes, indented, left open for `>` or `/>`.
+void SvgWriter::start_tag(std::string_view tag, const Attrs& a) {
+  indent();
+  out_ += '<';
+  out_ += tag;
   for (const auto& [k, v] : a) out_ += fmt::format(" {}=\"{}\"", k, escape_xml(v));
 }
 
 void SvgWriter::open(std::string_view tag, const Attrs& a) {
-  indent();
-  out_ += '<';
-  out_ += tag;
-  attrs(a);
+  start_tag(tag, a);
   out_ += ">\n";
   stack_.emplace_back(tag);
 }
@@ -131,17 +132,12 @@ void SvgWriter::close() {
 }
 
 void SvgWriter::leaf(std::string_view tag, const Attrs& a) {
-  indent();
-  out_ += '<';
-  out_ += tag;
-  attrs(a);
+  start_tag(tag, a);
   out_ += "/>\n";
 }
 
 void SvgWriter::text(std::string_view content, const Attrs& a) {
-  indent();
-  out_ += "<text";
-  attrs(a);
+  start_tag("text", a);
   out_ += '>' + escape_xml(content) + "</text>\n";
 }
 

@@ -34,6 +34,20 @@ const char* ink_on(const std::string& fill);
 
 using Attrs = std::vector<std::pair<std::string, std::string>>;
 
+// Attribute lists joined in order (an element's attributes are written in
+// the order given: identity, then geometry, then look).
+inline Attrs cat(Attrs a, const Attrs& b, const Attrs& c = {}, const Attrs& d = {}) {
+  for (const Attrs* more : {&b, &c, &d}) a.insert(a.end(), more->begin(), more->end());
+  return a;
+}
+// The geometry of a <rect> and of a <line>.
+inline Attrs box(std::string x, std::string y, std::string width, std::string height) {
+  return {{"x", std::move(x)}, {"y", std::move(y)}, {"width", std::move(width)}, {"height", std::move(height)}};
+}
+inline Attrs segment(std::string x1, std::string y1, std::string x2, std::string y2) {
+  return {{"x1", std::move(x1)}, {"y1", std::move(y1)}, {"x2", std::move(x2)}, {"y2", std::move(y2)}};
+}
+
 class SvgWriter {
  public:
   SvgWriter(double width, double height);
@@ -46,7 +60,7 @@ class SvgWriter {
 
  private:
   void indent();
-  void attrs(const Attrs& a);
+  void start_tag(std::string_view tag, const Attrs& a);
   std::string out_;
   std::vector<std::string> stack_;
 };
