@@ -2,9 +2,7 @@
 // `flown-check` (an AMASE record against the plan). docs/uxas.md.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "common.hpp"
 #include "spaplan/flight/check.hpp"
@@ -14,14 +12,6 @@
 namespace spaplan::app {
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw mission::InputError(path, "cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct ScenarioArgs {
   std::string scenario, response, output;
@@ -37,8 +27,8 @@ int run_amase_scenario(const ScenarioArgs& a) {
   o.holds = a.holds == "duration" ? interop::AmaseScenarioOptions::Holds::Duration
                                   : interop::AmaseScenarioOptions::Holds::Release;
   // Read in order, so a missing scenario is reported before the response.
-  const std::string scenario = read_text(a.scenario);
-  const std::string response = read_text(a.response);
+  const std::string scenario = read_text(a.scenario, "cannot read the file");
+  const std::string response = read_text(a.response, "cannot read the file");
   const interop::AmaseScenario s = interop::amase_scenario_with_commands(scenario, a.scenario, response, a.response, o);
   write_file_atomic(a.output, s.xml);
   std::cerr << fmt::format("{}: {} MissionCommand(s) at simulation time {:.3f} s", a.output, s.vehicles.size(),

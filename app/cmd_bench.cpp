@@ -1,8 +1,6 @@
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -40,14 +38,6 @@ std::vector<int> int_list(const std::string& text, const char* what, long long l
   return out;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw mission::InputError(path, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void write_output(const std::string& path, const std::string& text) {
   if (path == "-")
     std::cout << text;
@@ -61,7 +51,7 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
     std::vector<bench::Row> rows;
     for (const auto& f : a.from_csv) {
       try {
-        auto more = bench::read_csv(read_text(f), f);
+        auto more = bench::read_csv(read_text(f, "cannot open file"), f);
         rows.insert(rows.end(), more.begin(), more.end());
       } catch (const std::invalid_argument& e) {
         throw mission::InputError("--from-csv", e.what());

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <csignal>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace spaplan::app {
 
@@ -125,6 +127,14 @@ void add_planner_options(CLI::App& cmd, const std::shared_ptr<schedule::OptionVa
                     : o.type == schedule::OptionType::Int  ? "INT"
                                                            : "TEXT");
   }
+}
+
+std::string read_text(const std::string& path, const char* failure) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw mission::InputError(path, failure);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 std::atomic<bool>& interrupted() {

@@ -81,6 +81,10 @@ schedule::SolveOptions solve_options(const PlanFlags& f);
 void print_plan(const PlanFlags& f, const schedule::Plan& plan, const std::string& json,
                 std::optional<double> replanned_at = std::nullopt);
 
+// The whole file; an InputError at `path` saying `failure` when it cannot
+// be opened.
+std::string read_text(const std::string& path, const char* failure);
+
 // Set by SIGINT while a solve runs.
 std::atomic<bool>& interrupted();
 void install_sigint_handler();
