@@ -12,6 +12,9 @@ if(SPAPLAN_BUILD_BENCH)
   # Google Benchmark targets (configure with -DSPAPLAN_BUILD_BENCH=ON).
   find_package(benchmark REQUIRED)
   add_executable(bench_bnb bnb_speed.cpp)
+  # Its instances are the tests' parallel point tasks (a header of the test
+  # support library, used alone: no Catch2).
+  target_include_directories(bench_bnb PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
   target_link_libraries(bench_bnb PRIVATE spaplan::bnb benchmark::benchmark fmt::fmt spaplan_warnings)
   # Warm against cold starts of the MILP (docs/results.md); a plain program.
   add_executable(bench_warm_start warm_start.cpp)

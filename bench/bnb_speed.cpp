@@ -9,45 +9,22 @@
 // proven, cost and the proven bound. The time limit (third argument) is
 // wall-clock: on a loaded machine compare the CPU column.
 #include <benchmark/benchmark.h>
-#include <fmt/format.h>
 
 #include <ctime>
-#include <memory>
-#include <random>
 #include <string>
 
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
+#include "spaplan/testing/instances.hpp"
 
 namespace {
 
 using namespace spaplan;
 
-struct Instance {
-  std::unique_ptr<mission::Mission> mission;
-  schedule::Problem problem;
-};
-
-Instance parallel_points(int V, int n, unsigned seed, mission::CostKind cost) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 10000);
-  std::string vs = "[", ts = "[", spec;
-  for (int v = 0; v < V; ++v)
-    vs += fmt::format("{}{{\"id\": \"v{}\", \"position\": [{:.1f}, {:.1f}], \"speed\": 20}}", v ? "," : "", v + 1,
-                      u(rng), u(rng));
-  for (int i = 0; i < n; ++i) {
-    ts += fmt::format("{}{{\"id\": \"T{}\", \"position\": [{:.1f}, {:.1f}], \"duration\": 60}}", i ? "," : "", i,
-                      u(rng), u(rng));
-    spec += fmt::format("{}T{}", i ? " || " : "", i);
-  }
-  std::string text = fmt::format(R"({{"name": "bench", "vehicles": {}], "tasks": {}], "spec": "{}"}})", vs, ts, spec);
-  Instance f;
-  f.mission = std::make_unique<mission::Mission>(mission::parse_scenario_json(text));
-  f.problem = schedule::bind(*f.mission, cost, mission::DotSemantics::Completion);
-  return f;
-}
+using spaplan::testing::Instance;
+using spaplan::testing::parallel_points;
 
 // Full search to a proof (or the time limit), minmax or cumulative.
 void run_search(benchmark::State& state, mission::CostKind cost) {
