@@ -1,6 +1,5 @@
 #include "spaplan/schedule/structure.hpp"
 
-#include <fmt/format.h>
 
 #include <utility>
 
@@ -175,26 +174,10 @@ std::vector<WindowUse> windows(const Term& t, const std::vector<bool>& selected)
 std::vector<WindowUse> windows(const Term& t) { return windows_of(t, {}); }
 
 std::string describe(const WindowUse& w) {
-  Term bare = *w.node;
-  bare.window.reset();
-  std::string text = spec::print(bare);
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  std::string from;
-  switch (w.ref) {
-    case WindowRef::Origin:
-      from = w.window.relative ? " (nothing precedes it: measured from the mission start)" : "";
-      break;
-    case WindowRef::EndOf:
-      from = fmt::format(" (measured from the end of what precedes the operator at {}:{})", w.ref_loc.line,
-                         w.ref_loc.column);
-      break;
-    case WindowRef::StartOf:
-      from = fmt::format(" (measured from the start of what precedes `~` at {}:{})", w.ref_loc.line,
-                         w.ref_loc.column);
-      break;
-  }
-  return fmt::format("window {}[{},{}] on `{}` at {}:{}{}", w.window.relative ? '-' : '_', w.window.lo, w.window.hi,
-                     text, w.node->loc.line, w.node->loc.column, from);
+  const spec::WindowFrom from = w.ref == WindowRef::EndOf     ? spec::WindowFrom::EndOf
+                                : w.ref == WindowRef::StartOf ? spec::WindowFrom::StartOf
+                                                              : spec::WindowFrom::MissionStart;
+  return spec::describe_window(*w.node, w.window, from, w.ref_loc);
 }
 
 }  // namespace spaplan::schedule::structure

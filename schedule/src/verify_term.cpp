@@ -137,26 +137,10 @@ Reading read_term(const Term& t, const std::vector<bool>& selected) {
 }
 
 std::string describe(const Window& w) {
-  Term bare = *w.node;
-  bare.window.reset();
-  std::string text = spec::print(bare);
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  std::string from;
-  switch (w.from) {
-    case Window::From::MissionStart:
-      if (w.window.relative) from = " (nothing precedes it: measured from the mission start)";
-      break;
-    case Window::From::EndOf:
-      from = fmt::format(" (measured from the end of what precedes the operator at {}:{})", w.from_loc.line,
-                         w.from_loc.column);
-      break;
-    case Window::From::StartOf:
-      from = fmt::format(" (measured from the start of what precedes `~` at {}:{})", w.from_loc.line,
-                         w.from_loc.column);
-      break;
-  }
-  return fmt::format("window {}[{},{}] on `{}` at {}:{}{}", w.window.relative ? '-' : '_', w.window.lo, w.window.hi,
-                     text, w.node->loc.line, w.node->loc.column, from);
+  const spec::WindowFrom from = w.from == Window::From::EndOf     ? spec::WindowFrom::EndOf
+                                : w.from == Window::From::StartOf ? spec::WindowFrom::StartOf
+                                                                  : spec::WindowFrom::MissionStart;
+  return spec::describe_window(*w.node, w.window, from, w.from_loc);
 }
 
 }  // namespace verifier

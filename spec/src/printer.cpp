@@ -167,4 +167,25 @@ std::string print_tree(const Term& t) {
   return out;
 }
 
+std::string describe_window(const Term& node, const Window& w, WindowFrom from, SourceLoc at) {
+  Term bare = node;
+  bare.window.reset();
+  std::string text = print(bare);
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  std::string measured;
+  switch (from) {
+    case WindowFrom::MissionStart:
+      if (w.relative) measured = " (nothing precedes it: measured from the mission start)";
+      break;
+    case WindowFrom::EndOf:
+      measured = fmt::format(" (measured from the end of what precedes the operator at {}:{})", at.line, at.column);
+      break;
+    case WindowFrom::StartOf:
+      measured = fmt::format(" (measured from the start of what precedes `~` at {}:{})", at.line, at.column);
+      break;
+  }
+  return fmt::format("window {}[{},{}] on `{}` at {}:{}{}", w.relative ? '-' : '_', w.lo, w.hi, text, node.loc.line,
+                     node.loc.column, measured);
+}
+
 }  // namespace spaplan::spec

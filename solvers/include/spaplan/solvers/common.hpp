@@ -31,4 +31,14 @@ using LogSink = std::function<void(const std::string&)>;
 // stops it with SolveStatus::Interrupted. Null: never.
 using StopRequest = std::function<bool()>;
 
+// The interface of a backend (the MILP and the NLP ones): its name, and a
+// solve of a model under options.
+template <class Model, class Options, class Result>
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+  virtual Result solve(const Model& model, const Options& options) = 0;
+};
+
 }  // namespace spaplan::solvers

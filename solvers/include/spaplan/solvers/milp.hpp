@@ -102,12 +102,7 @@ struct MilpResult {
   double seconds = 0;
 };
 
-class MilpSolver {
- public:
-  virtual ~MilpSolver() = default;
-  virtual std::string name() const = 0;
-  virtual MilpResult solve(const MilpModel& model, const MilpOptions& options) = 0;
-};
+using MilpSolver = Solver<MilpModel, MilpOptions, MilpResult>;
 
 // COIN-OR Cbc: branch and cut with probing, Gomory, knapsack, clique, MIR,
 // flow-cover and two-step MIR cuts, rounding and diving heuristics; a valid

@@ -80,12 +80,7 @@ struct NlpResult {
   double seconds = 0;
 };
 
-class NlpSolver {
- public:
-  virtual ~NlpSolver() = default;
-  virtual std::string name() const = 0;
-  virtual NlpResult solve(const NlpProblem& problem, const NlpOptions& options) = 0;
-};
+using NlpSolver = Solver<NlpProblem, NlpOptions, NlpResult>;
 
 // Ipopt (interior point, exact Hessian, MUMPS).
 std::unique_ptr<NlpSolver> make_ipopt_solver();

@@ -46,4 +46,13 @@ std::string print(const Term& t);
 // An indented tree, one node per line, for `spaplan parse`.
 std::string print_tree(const Term& t);
 
+// What a relative window is measured from (docs/semantics.md, "Timing
+// constraints"): the mission start when nothing precedes its term, else the
+// end (`.`, `S`) or the start (`~`) of what precedes the operator at `at`.
+enum class WindowFrom { MissionStart, EndOf, StartOf };
+// The window `w` on `node` as messages name it, e.g. "window -[0,5] on `b`
+// at 1:5 (measured from the end of what precedes the operator at 1:3)"; the
+// term is printed without its window and cut to 40 characters.
+std::string describe_window(const Term& node, const Window& w, WindowFrom from, SourceLoc at);
+
 }  // namespace spaplan::spec
