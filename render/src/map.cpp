@@ -126,14 +126,16 @@ const mission::TaskOption* MapPainter::option_of(int t, int v, int opt) const {
 }
 
 std::string MapPainter::paint() {
-  zones();
-  tasks();
-  routes();
-  loiters();
-  markers();
-  labels();
-  scale_and_north();
-  if (o.legend) legend();
+  auto& w = *w_;
+  auto& lab = *lab_;
+  zones(w);
+  tasks(w, lab);
+  routes(w, lab);
+  loiters(w, lab);
+  markers(w, lab);
+  labels(w, lab);
+  scale_and_north(w);
+  if (o.legend) legend(w);
   return w_->finish();
 }
 

@@ -3,9 +3,7 @@
 
 namespace spaplan::render::map_detail {
 
-void MapPainter::zones() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::zones(detail::SvgWriter& w) {
   // --- keep-out zones: translucent red with a hatch, under everything
   w.open("g", {{"id", "zones"}});
   for (const auto& z : sc.keep_out) {
@@ -17,9 +15,7 @@ void MapPainter::zones() {
   w.close();
 }
 
-void MapPainter::tasks() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::tasks(detail::SvgWriter& w, Labeller& lab) {
   // --- tasks (markers later, above the paths)
   w.open("g", {{"id", "tasks"}});
   for (int t = 0; t < m.task_count(); ++t) {
@@ -70,9 +66,7 @@ void MapPainter::tasks() {
 }
 
 // Routes, flown tracks over them, and direction arrows.
-void MapPainter::routes() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::routes(detail::SvgWriter& w, Labeller& lab) {
   // --- routes: travel and task legs of each vehicle as one path
   w.open("g", {{"id", "routes"}, {"fill", "none"}, {"stroke-linejoin", "round"}, {"stroke-linecap", "round"}});
   for (const auto& vp : plan.vehicles) {
@@ -117,9 +111,7 @@ void MapPainter::routes() {
   }
 }
 
-void MapPainter::loiters() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::loiters(detail::SvgWriter& w, Labeller& lab) {
   // --- loiter patterns (waypoints of kind "loiter"), one polygon each, above
   // the routes since they are small at map scale
   w.open("g", {{"id", "loiters"}});
@@ -166,9 +158,7 @@ void MapPainter::loiters() {
   w.close();
 }
 
-void MapPainter::markers() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::markers(detail::SvgWriter& w, Labeller& lab) {
   // --- markers above the paths; they block label spots
   w.open("g", {{"id", "markers"}});
   for (int t = 0; t < m.task_count(); ++t) {
@@ -212,9 +202,7 @@ void MapPainter::markers() {
   w.close();
 }
 
-void MapPainter::labels() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::labels(detail::SvgWriter& w, Labeller& lab) {
   // --- labels: tasks, vehicles, zones
   w.open("g", {{"id", "labels"}});
   for (int t = 0; t < m.task_count(); ++t) {
@@ -282,9 +270,7 @@ void MapPainter::labels() {
   w.close();
 }
 
-void MapPainter::scale_and_north() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::scale_and_north(detail::SvgWriter& w) {
   // --- scale bar (bottom left) and north arrow (top right), inside the plot
   if (o.scale_bar) {
     const double len = detail::nice_floor(0.2 * ww);
@@ -318,9 +304,7 @@ void MapPainter::scale_and_north() {
   }
 }
 
-void MapPainter::legend() {
-  auto& w = *w_;
-  [[maybe_unused]] auto& lab = *lab_;
+void MapPainter::legend(detail::SvgWriter& w) {
   // --- legend
   {
     const double x = plot.x1 + 20;

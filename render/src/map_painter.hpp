@@ -217,14 +217,16 @@ class MapPainter {
   std::string paint();
 
  private:
-  void zones();
-  void tasks();
-  void routes();
-  void loiters();
-  void markers();
-  void labels();
-  void scale_and_north();
-  void legend();
+  // The layers, bottom to top; those that place labels or keep them off
+  // what they draw take the label placer.
+  void zones(detail::SvgWriter& w);
+  void tasks(detail::SvgWriter& w, Labeller& lab);
+  void routes(detail::SvgWriter& w, Labeller& lab);
+  void loiters(detail::SvgWriter& w, Labeller& lab);
+  void markers(detail::SvgWriter& w, Labeller& lab);
+  void labels(detail::SvgWriter& w, Labeller& lab);
+  void scale_and_north(detail::SvgWriter& w);
+  void legend(detail::SvgWriter& w);
   const mission::TaskOption* option_of(int t, int v, int opt) const;
 
   const schedule::Problem& p;
