@@ -411,11 +411,53 @@ Scenario parse(const std::string& text, const std::string& source, bool prefix_p
 
 ordered_json point_json(Point p) { return ordered_json::array({p.x, p.y}); }
 
-ordered_json points_json(const std::vector<Point>& points) {
+// The elements of `list` as a JSON array, each written by `write`.
+template <class T, class F>
+ordered_json array_of(const std::vector<T>& list, F&& write) {
   ordered_json a = ordered_json::array();
-  for (Point p : points) a.push_back(point_json(p));
+  for (const T& x : list) a.push_back(write(x));
   return a;
 }
+
+ordered_json points_json(const std::vector<Point>& points) { return array_of(points, point_json); }
+
+ordered_json vehicle_json(const Vehicle& v) {
+  ordered_json o = ordered_json::object();
+  o["id"] = v.id;
+  o["position"] = point_json(v.position);
+  o["speed"] = v.speed;
+  o["min_speed"] = v.min_speed != 0 ? v.min_speed : v.speed;
+  o["max_speed"] = v.max_speed != 0 ? v.max_speed : v.speed;
+  o["start_time"] = v.start_time;
+  if (v.heading) o["heading"] = *v.heading;
+  o["max_bank"] = v.max_bank;
+  o["altitude"] = v.altitude;
+  o["power"] = ordered_json{{"a", v.power.a}, {"b", v.power.b}};
+  return o;
+}
+
+ordered_json task_json(const Task& t) {
+  ordered_json o = ordered_json::object();
+  o["id"] = t.id;
+  o["kind"] = to_string(t.kind);
+  switch (t.kind) {
+    case TaskKind::Point: o["position"] = point_json(t.position); break;
+    case TaskKind::Line: o["path"] = points_json(t.path); break;
+    case TaskKind::Area:
+      o["polygon"] = points_json(t.polygon);
+      o["swath"] = t.swath;
+      break;
+    case TaskKind::Loiter:
+      o["position"] = point_json(t.position);
+      o["radius"] = t.radius;
+      break;
+  }
+  if (t.duration) o["duration"] = *t.duration;
+  if (!t.vehicles.empty()) o["vehicles"] = t.vehicles;
+  return o;
+}
+
+ordered_json zone_json(const Zone& z) { return ordered_json{{"id", z.id}, {"polygon", points_json(z.polygon)}}; }
 
 }  // namespace
 
@@ -428,47 +470,9 @@ Scenario read_scenario_file(const std::string& path) { return parse(ji::read_fil
 std::string write_scenario_json(const Scenario& s) {
   ordered_json j = ordered_json::object();
   j["name"] = s.name;
-  ordered_json vehicles = ordered_json::array();
-  for (const Vehicle& v : s.vehicles) {
-    ordered_json o = ordered_json::object();
-    o["id"] = v.id;
-    o["position"] = point_json(v.position);
-    o["speed"] = v.speed;
-    o["min_speed"] = v.min_speed != 0 ? v.min_speed : v.speed;
-    o["max_speed"] = v.max_speed != 0 ? v.max_speed : v.speed;
-    o["start_time"] = v.start_time;
-    if (v.heading) o["heading"] = *v.heading;
-    o["max_bank"] = v.max_bank;
-    o["altitude"] = v.altitude;
-    o["power"] = ordered_json{{"a", v.power.a}, {"b", v.power.b}};
-    vehicles.push_back(std::move(o));
-  }
-  j["vehicles"] = std::move(vehicles);
-  ordered_json tasks = ordered_json::array();
-  for (const Task& t : s.tasks) {
-    ordered_json o = ordered_json::object();
-    o["id"] = t.id;
-    o["kind"] = to_string(t.kind);
-    switch (t.kind) {
-      case TaskKind::Point: o["position"] = point_json(t.position); break;
-      case TaskKind::Line: o["path"] = points_json(t.path); break;
-      case TaskKind::Area:
-        o["polygon"] = points_json(t.polygon);
-        o["swath"] = t.swath;
-        break;
-      case TaskKind::Loiter:
-        o["position"] = point_json(t.position);
-        o["radius"] = t.radius;
-        break;
-    }
-    if (t.duration) o["duration"] = *t.duration;
-    if (!t.vehicles.empty()) o["vehicles"] = t.vehicles;
-    tasks.push_back(std::move(o));
-  }
-  j["tasks"] = std::move(tasks);
-  ordered_json zones = ordered_json::array();
-  for (const Zone& z : s.keep_out) zones.push_back(ordered_json{{"id", z.id}, {"polygon", points_json(z.polygon)}});
-  j["keep_out"] = std::move(zones);
+  j["vehicles"] = array_of(s.vehicles, vehicle_json);
+  j["tasks"] = array_of(s.tasks, task_json);
+  j["keep_out"] = array_of(s.keep_out, zone_json);
   j["zone_padding"] = s.zone_padding;
   j["spec"] = s.spec;
   j["objective"] = to_string(s.objective);

@@ -276,7 +276,7 @@ inline Point require_point(const json& obj, const std::string& path, const char*
 inline std::vector<Point> require_points(const json& obj, const std::string& path, const char* key) {
   return get_points(require(obj, path, key), member(path, key));
 }
-// An array, each element read by `read(element, its path)`.
+// The array `j` (at `path`), each element read by `read(element, its path)`.
 template <class F>
 auto read_list(const json& j, const std::string& path, F&& read) {
   as_array(j, path);
