@@ -8,4 +8,4 @@ spaplan_add_library(pipeline
 )
 target_link_libraries(spaplan_pipeline
   PUBLIC spaplan::schedule spaplan::mission
-  PRIVATE spaplan::bnb spaplan::formulation spaplan::interop spaplan::render fmt::fmt)
+  PRIVATE spaplan::bnb spaplan::lns spaplan::formulation spaplan::interop spaplan::render fmt::fmt)

@@ -10,6 +10,7 @@
 
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/formulation/planners.hpp"
+#include "spaplan/lns/lns.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 
 namespace spaplan::pipeline {
@@ -22,7 +23,8 @@ std::unique_ptr<schedule::Planner> make() {
 }
 // In the order of `--help` and of bench's default methods.
 const Make kPlanners[] = {make<schedule::EnumeratePlanner>, make<bnb::GreedyPlanner>,        make<bnb::BnbPlanner>,
-                          make<bnb::Alg1Planner>,          make<formulation::MilpPlanner>, make<formulation::ExactPlanner>};
+                          make<bnb::Alg1Planner>,          make<formulation::MilpPlanner>, make<formulation::ExactPlanner>,
+                          make<lns::LnsPlanner>};
 }  // namespace
 
 const std::vector<schedule::PlannerSpecs>& planner_specs() {

@@ -42,7 +42,11 @@ for m in $methods; do
   # SIGINT disposition (a non-interactive shell would start it ignoring
   # SIGINT).
   set -m
-  "$exe" solve "$scen" --method "$m" -o "$out" > "$m.stdout" 2> "$m.stderr" &
+  # lns ends after its default rounds when no limit is given: a budget of
+  # rounds it cannot reach keeps it running.
+  extra=()
+  [ "$m" = lns ] && extra=(--lns-iterations 1000000000)
+  "$exe" solve "$scen" --method "$m" "${extra[@]}" -o "$out" > "$m.stdout" 2> "$m.stderr" &
   pid=$!
   set +m
   sleep "$wait_s"

@@ -1,0 +1,10 @@
+# lns: adaptive large neighbourhood search over plans (`--method lns`),
+# started from the tree search's greedy dive.
+spaplan_add_library(lns
+  src/parts.cpp
+  src/order.cpp
+  src/moves.cpp
+  src/search.cpp
+  src/lns_planner.cpp
+)
+target_link_libraries(spaplan_lns PUBLIC spaplan::schedule PRIVATE spaplan::bnb)

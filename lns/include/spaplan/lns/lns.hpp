@@ -1,0 +1,55 @@
+// Adaptive large neighbourhood search (Ropke and Pisinger 2006, done for
+// SPA): starting from the tree search's greedy plan, remove a related set of
+// objectives and insert them again, keep what the exact timing says is
+// better (or nearly as good), and adapt how often each way of removing is
+// tried. docs/algorithms.md, "Large neighbourhood search (lns)", has the
+// moves and why every plan it returns is one the semantics allows.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "spaplan/schedule/planner.hpp"
+
+namespace spaplan::lns {
+
+struct LnsOptions {
+  std::uint64_t seed = 1;
+  // Destroy-and-repair rounds; the run also ends when `stop` fires (a node
+  // limit counts rounds). LnsPlanner leaves it unbounded under a time or
+  // node limit unless the option lns_iterations sets it.
+  long long iterations = 2000;
+};
+
+struct LnsStats {
+  long long iterations = 0;   // rounds run
+  long long improved = 0;     // rounds that found a new best plan
+  long long accepted = 0;     // rounds whose plan became the current one
+  long long untimed = 0;      // repaired plans the timing rejected (an order cycle, a window)
+  double start_cost = 0;      // the plan it started from
+  double seconds_to_best = 0;
+};
+
+struct LnsResult {
+  schedule::Assignment best;
+  double cost = 0;  // of `best`, by schedule::earliest_timing
+  LnsStats stats;
+  bool stopped = false;  // `stop` fired before the rounds were done
+};
+
+// Improves `start` (a plan of p: its atoms a selection of the term, timed
+// feasible by schedule::earliest_timing). Never returns a plan costlier
+// than `start`; the same inputs, options and budget give the same plan.
+LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
+                  const schedule::Termination& stop);
+
+// `--method lns`: the greedy dive, then improve(); status feasible (or the
+// stop's status), lower_bound = the tree search's root bound.
+class LnsPlanner : public schedule::Planner {
+ public:
+  schedule::PlannerSpecs specs() const override;
+  schedule::SolveResult solve(const schedule::Problem& p, const schedule::SolveOptions& o,
+                              const schedule::Termination& stop) override;
+};
+
+}  // namespace spaplan::lns

@@ -1,0 +1,76 @@
+// `--method lns`: the greedy dive's plan, improved by improve().
+#include <limits>
+
+#include "spaplan/bnb/tree_search.hpp"
+#include "spaplan/lns/lns.hpp"
+
+namespace spaplan::lns {
+
+schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
+                                        const schedule::Termination& stop) {
+  bnb::SearchOptions dive;
+  dive.first_incumbent_only = true;
+  const bnb::SearchResult start = bnb::tree_search(p, dive, stop);
+  if (!start.best) {
+    // No plan to improve: the dive's verdict (a proof of infeasibility, a
+    // stop, a failure) is the answer.
+    if (start.call == schedule::CallStatus::Error) return schedule::SolveResult::failure(start.message);
+    schedule::SolveResult none;
+    none.status = start.status == schedule::Status::Optimal ? schedule::Status::Feasible : start.status;
+    none.lower_bound = start.lower_bound;
+    none.message = start.message;
+    return none;
+  }
+  LnsOptions lo;
+  if (auto s = o.values.get_int("seed")) lo.seed = static_cast<std::uint64_t>(*s);
+  // Without a budget of rounds, a time or node limit is the budget (an
+  // anytime method runs until it); with neither, the default rounds.
+  if (auto n = o.values.get_int("lns_iterations")) {
+    lo.iterations = *n;
+  } else if (stop.time_left() || stop.nodes_allowed()) {
+    lo.iterations = std::numeric_limits<long long>::max();
+  }
+  // A dive the stop cut short keeps its status; its plan is still improved
+  // only if time is left (improve polls the same stop).
+  const LnsResult r = improve(p, *start.best, lo, stop);
+  schedule::Status status = schedule::Status::Feasible;
+  if (r.stopped) status = stop.reason();
+  if (start.status != schedule::Status::Optimal && start.status != schedule::Status::Feasible) status = start.status;
+
+  const schedule::Timing t = schedule::earliest_timing(p, r.best);
+  if (!t.feasible) return schedule::SolveResult::failure("lns: internal error: the plan found has no timing: " + t.reason);
+  schedule::Plan plan = schedule::make_plan(p, r.best, t);
+  plan.method = "lns";
+  plan.stats = {{"iterations", r.stats.iterations}, {"improved", r.stats.improved},
+                {"accepted", r.stats.accepted},     {"untimed", r.stats.untimed},
+                {"start_cost", r.stats.start_cost}, {"seconds_to_best", r.stats.seconds_to_best},
+                {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound}};
+  // The dive's bound is the tree search's root bound: proven, whatever the
+  // improvement does. The search proves nothing more, so never `optimal`.
+  schedule::finish_plan(p, plan, status, start.lower_bound, o.loiter);
+  return schedule::result_of(std::move(plan));
+}
+
+schedule::PlannerSpecs LnsPlanner::specs() const {
+  schedule::PlannerSpecs s;
+  s.name = "lns";
+  s.summary = "the greedy plan improved by adaptive large neighbourhood search: anytime, never claimed optimal";
+  s.proves_infeasible = true;  // as greedy: an empty root is a proof
+  s.proves_bounds = true;      // the root bound
+  s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
+                       "lns: the seed of its random choices (the same seed and budget give the same plan)"});
+  s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "2000",
+                       "lns: destroy-and-repair rounds (unset: 2000, or as many as a time or node limit allows)"});
+  using schedule::StatKind;
+  s.stats = {{"iterations", StatKind::Count, "lns: rounds run"},
+             {"improved", StatKind::Count, "lns: rounds that found a new best plan"},
+             {"accepted", StatKind::Count, "lns: rounds whose plan became the current one"},
+             {"untimed", StatKind::Count, "lns: repaired plans without a timing (an order cycle, a window)"},
+             {"start_cost", StatKind::Number, "lns: the cost of the greedy plan it started from"},
+             {"seconds_to_best", StatKind::Seconds, "time to the best plan"},
+             {"dive_nodes", StatKind::Count, "lns: nodes of the greedy dive"},
+             {"root_bound", StatKind::Number, "the lower bound at the root"}};
+  return s;
+}
+
+}  // namespace spaplan::lns

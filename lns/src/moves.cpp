@@ -1,0 +1,331 @@
+// Removal and insertion (docs/algorithms.md, "Large neighbourhood search").
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "parts.hpp"
+
+namespace spaplan::lns::detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The placed atoms, in vehicle then sequence order.
+std::vector<int> placed(const Solution& s) {
+  std::vector<int> out;
+  for (const auto& q : s.seq)
+    for (const auto& st : q) out.push_back(st.atom);
+  return out;
+}
+
+void take_out(Solution& s, const std::vector<int>& atoms) {
+  std::vector<char> gone(s.selected.size(), 0);
+  for (int a : atoms) gone[static_cast<std::size_t>(a)] = 1;
+  for (auto& q : s.seq)
+    q.erase(std::remove_if(q.begin(), q.end(), [&](const schedule::Step& st) { return gone[static_cast<std::size_t>(st.atom)] != 0; }),
+            q.end());
+}
+
+// The first q atoms of `order` after a partial Fisher-Yates shuffle.
+std::vector<int> sample(std::vector<int> order, int q, Rng& rng) {
+  const int n = static_cast<int>(order.size());
+  q = std::min(q, n);
+  for (int i = 0; i < q; ++i) std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(i + rng.below(n - i))]);
+  order.resize(static_cast<std::size_t>(q));
+  return order;
+}
+
+// Atoms nearest (by task entry) to a random placed one.
+std::vector<int> related(const Solution& s, int q, Legs& legs, Rng& rng) {
+  std::vector<std::pair<int, mission::Point>> at;
+  for (std::size_t v = 0; v < s.seq.size(); ++v)
+    for (const auto& st : s.seq[v]) at.push_back({st.atom, legs.choice(st.atom, static_cast<int>(v), st.option).entry});
+  if (at.empty()) return {};
+  const mission::Point c = at[static_cast<std::size_t>(rng.below(static_cast<int>(at.size())))].second;
+  std::vector<std::pair<double, int>> d;
+  for (const auto& [a, pt] : at) d.push_back({std::hypot(pt.x - c.x, pt.y - c.y), a});
+  std::sort(d.begin(), d.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < d.size() && static_cast<int>(out.size()) < q; ++i) out.push_back(d[i].second);
+  return out;
+}
+
+// A run of consecutive objectives of one vehicle.
+std::vector<int> route_run(const Solution& s, int q, Rng& rng) {
+  std::vector<int> flying;
+  for (std::size_t v = 0; v < s.seq.size(); ++v)
+    if (!s.seq[v].empty()) flying.push_back(static_cast<int>(v));
+  if (flying.empty()) return {};
+  const auto& r = s.seq[static_cast<std::size_t>(flying[static_cast<std::size_t>(rng.below(static_cast<int>(flying.size())))])];
+  const int len = static_cast<int>(r.size());
+  const int from = rng.below(len);
+  std::vector<int> out;
+  for (int i = from; i < len && static_cast<int>(out.size()) < q; ++i) out.push_back(r[static_cast<std::size_t>(i)].atom);
+  return out;
+}
+
+// The objectives whose removal saves the most travel, with noise.
+std::vector<int> worst(const Solution& s, int q, Legs& legs, Rng& rng) {
+  std::vector<std::pair<double, int>> saving;
+  for (std::size_t vi = 0; vi < s.seq.size(); ++vi) {
+    const int v = static_cast<int>(vi);
+    const auto& r = s.seq[vi];
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const int pa = i > 0 ? r[i - 1].atom : -1, po = i > 0 ? r[i - 1].option : 0;
+      double save = legs.time(v, pa, po, r[i].atom, r[i].option);
+      if (i + 1 < r.size())
+        save += legs.time(v, r[i].atom, r[i].option, r[i + 1].atom, r[i + 1].option) -
+                legs.time(v, pa, po, r[i + 1].atom, r[i + 1].option);
+      saving.push_back({-save * (0.75 + 0.5 * rng.unit()), r[i].atom});
+    }
+  }
+  std::sort(saving.begin(), saving.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < saving.size() && static_cast<int>(out.size()) < q; ++i) out.push_back(saving[i].second);
+  return out;
+}
+
+// The placed atoms of one operand of a `.`, `S` or `~`.
+std::vector<int> operand(const Solution& s, const TermIndex& ti, Rng& rng) {
+  const auto& seqs = ti.sequences();
+  if (seqs.empty()) return {};
+  const NodeSpan& n = seqs[static_cast<std::size_t>(rng.below(static_cast<int>(seqs.size())))];
+  const int k = rng.below(static_cast<int>(n.kid_lo.size()) - 1);
+  std::vector<int> out;
+  for (int a : placed(s))
+    if (a >= n.kid_lo[static_cast<std::size_t>(k)] && a < n.kid_lo[static_cast<std::size_t>(k) + 1]) out.push_back(a);
+  return out;
+}
+
+// Another branch of a `+` that runs: its atoms out (and unselected), the new
+// branch's atoms selected, to be inserted.
+std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
+  std::vector<const NodeSpan*> running;
+  for (const NodeSpan& n : ti.alts())
+    for (int a = n.lo; a < n.hi; ++a)
+      if (s.selected[static_cast<std::size_t>(a)]) {
+        running.push_back(&n);
+        break;
+      }
+  if (running.empty()) return {};
+  const NodeSpan& n = *running[static_cast<std::size_t>(rng.below(static_cast<int>(running.size())))];
+  const int kids = static_cast<int>(n.kid_lo.size()) - 1;
+  int current = 0;
+  while (current < kids && !std::any_of(s.selected.begin() + n.kid_lo[static_cast<std::size_t>(current)],
+                                        s.selected.begin() + n.kid_lo[static_cast<std::size_t>(current) + 1],
+                                        [](char c) { return c != 0; }))
+    ++current;
+  int k = rng.below(kids - 1);
+  if (k >= current) ++k;
+  std::vector<int> out_atoms;
+  for (int a = n.lo; a < n.hi; ++a)
+    if (s.selected[static_cast<std::size_t>(a)]) out_atoms.push_back(a);
+  take_out(s, out_atoms);
+  for (int a : out_atoms) s.selected[static_cast<std::size_t>(a)] = 0;
+  ti.select_under(n.term->kids[static_cast<std::size_t>(k)], s.selected, rng);
+  std::vector<int> in;
+  for (int a = n.kid_lo[static_cast<std::size_t>(k)]; a < n.kid_lo[static_cast<std::size_t>(k) + 1]; ++a)
+    if (s.selected[static_cast<std::size_t>(a)]) in.push_back(a);
+  return in;
+}
+
+}  // namespace
+
+std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti, Legs& legs, Rng& rng) {
+  std::vector<int> out;
+  switch (r) {
+    case Removal::Random: out = sample(placed(s), q, rng); break;
+    case Removal::Related: out = related(s, q, legs, rng); break;
+    case Removal::Route: out = route_run(s, q, rng); break;
+    case Removal::Worst: out = worst(s, q, legs, rng); break;
+    case Removal::Operand:
+      // A whole operand, but not the whole plan: at most twice the size.
+      out = operand(s, ti, rng);
+      if (static_cast<int>(out.size()) > 2 * q) out = sample(std::move(out), 2 * q, rng);
+      break;
+    case Removal::Alternative: return alternative(s, ti, rng);
+  }
+  take_out(s, out);
+  return out;
+}
+
+// ------------------------------------------------------------ insertion
+
+namespace {
+
+// The cheapest and second-cheapest added time of an atom on one vehicle,
+// over the positions its order constraints allow and the task's options.
+struct Slot {
+  double best = kInf, second = kInf;
+  int pos = -1, option = 0;
+  double rank = 0;   // the rank it takes there
+  double delta = 0;  // the added time at the best place, without noise
+};
+
+// Noise on the estimates (Ropke and Pisinger's noised insertion): without
+// it the same removal is always repaired the same way.
+struct Noise {
+  Rng* rng = nullptr;  // null: none
+  double amplitude = 0;
+  double operator()() const { return rng ? amplitude * (2 * rng->unit() - 1) : 0; }
+};
+
+// Where an atom may go in the global order: above every placed atom the
+// term puts before it, below every one it puts after it.
+struct Window {
+  double lo = -kInf, hi = kInf;
+};
+
+// A rank strictly inside (lo, hi), or NaN when the interval is empty.
+double inside(double lo, double hi) {
+  if (!(lo < hi)) return std::numeric_limits<double>::quiet_NaN();
+  if (std::isinf(lo) && std::isinf(hi)) return 0;
+  if (std::isinf(lo)) return hi - 1;
+  if (std::isinf(hi)) return lo + 1;
+  return lo + (hi - lo) / 2;
+}
+
+Slot best_slot(int atom, int v, const Window& w, const Solution& s, const std::vector<double>& rank,
+               const TermIndex& ti, Legs& legs, const Noise& noise) {
+  Slot out;
+  const auto& r = s.seq[static_cast<std::size_t>(v)];
+  const int len = static_cast<int>(r.size());
+  int lo = 0, hi = len;
+  const int joint = ti.joint(atom);
+  for (int j = 0; j < len; ++j) {
+    if (joint >= 0 && ti.joint(r[static_cast<std::size_t>(j)].atom) == joint) return out;  // one start, two places
+    if (ti.before(r[static_cast<std::size_t>(j)].atom, atom)) lo = j + 1;
+    if (hi == len && ti.before(atom, r[static_cast<std::size_t>(j)].atom)) hi = j;
+  }
+  if (lo > hi) return out;
+  auto rank_of = [&](int j, double none) {
+    return rank.empty() || j < 0 || j >= len ? none : rank[static_cast<std::size_t>(r[static_cast<std::size_t>(j)].atom)];
+  };
+  for (int pos = lo; pos <= hi; ++pos) {
+    double at = 0;
+    if (!rank.empty()) {
+      at = inside(std::max(w.lo, rank_of(pos - 1, -kInf)), std::min(w.hi, rank_of(pos, kInf)));
+      if (std::isnan(at)) continue;
+    }
+    const int pa = pos > 0 ? r[static_cast<std::size_t>(pos) - 1].atom : -1;
+    const int po = pos > 0 ? r[static_cast<std::size_t>(pos) - 1].option : 0;
+    for (const Choice& c : legs.choices(atom)) {
+      if (c.vehicle != v) continue;
+      double d = legs.time(v, pa, po, atom, c.option) + c.duration;
+      if (pos < len) {
+        const auto& nx = r[static_cast<std::size_t>(pos)];
+        d += legs.time(v, atom, c.option, nx.atom, nx.option) - legs.time(v, pa, po, nx.atom, nx.option);
+      }
+      const double k = d + noise();
+      if (k < out.best) {
+        out.second = out.best;
+        out = {k, out.second, pos, c.option, at, d};
+      } else if (k < out.second) {
+        out.second = k;
+      }
+    }
+  }
+  return out;
+}
+
+// Narrows w by the ranked atom y (the term before or after `atom`);
+// whether it changed.
+bool narrow(Window& w, int atom, int y, double ry, const TermIndex& ti) {
+  if (ti.before(y, atom) && ry > w.lo) {
+    w.lo = ry;
+    return true;
+  }
+  if (ti.before(atom, y) && ry < w.hi) {
+    w.hi = ry;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& s, const TermIndex& ti, Legs& legs,
+                  std::vector<double> rank, Rng* noisy) {
+  const int V = static_cast<int>(s.seq.size());
+  const bool minmax = p.cost == mission::CostKind::Minmax;
+  std::vector<double> est(static_cast<std::size_t>(V));
+  for (int v = 0; v < V; ++v) est[static_cast<std::size_t>(v)] = legs.route(v, s.seq[static_cast<std::size_t>(v)]);
+  // Noise of up to a tenth of the mean time per objective.
+  Noise noise;
+  if (noisy) {
+    int placed = 0;
+    for (const auto& q : s.seq) placed += static_cast<int>(q.size());
+    double total = 0;
+    for (double e : est) total += e;
+    noise = {noisy, 0.1 * total / std::max(1, placed)};
+  }
+  std::vector<Window> win(atoms.size());
+  if (!rank.empty()) {
+    for (std::size_t i = 0; i < atoms.size(); ++i)
+      for (const auto& q : s.seq)
+        for (const auto& st : q) narrow(win[i], atoms[i], st.atom, rank[static_cast<std::size_t>(st.atom)], ti);
+  }
+  // slots[i][v]: atom i's best places on vehicle v (recomputed for v when v
+  // changes, for every vehicle when the atom's window narrows).
+  std::vector<std::vector<Slot>> slots(atoms.size(), std::vector<Slot>(static_cast<std::size_t>(V)));
+  auto refresh = [&](std::size_t i, int v) {
+    slots[i][static_cast<std::size_t>(v)] = best_slot(atoms[i], v, win[i], s, rank, ti, legs, noise);
+  };
+  for (std::size_t i = 0; i < atoms.size(); ++i)
+    for (int v : p.atoms[static_cast<std::size_t>(atoms[i])].vehicles) refresh(i, v);
+  while (!atoms.empty()) {
+    const double top = *std::max_element(est.begin(), est.end());
+    // The estimated objective after adding d to vehicle v: the sum grows by
+    // d; the largest route is what minmax sees, d breaking ties.
+    auto key = [&](int v, double d) { return minmax ? std::max(top, est[static_cast<std::size_t>(v)] + d) + 1e-3 * d : d; };
+    std::size_t pick = 0;
+    int pick_v = -1;
+    double pick_regret = -kInf, pick_key = kInf;
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      double k1 = kInf, k2 = kInf;
+      int bv = -1;
+      for (int v = 0; v < V; ++v) {
+        const Slot& sl = slots[i][static_cast<std::size_t>(v)];
+        if (sl.pos < 0) continue;
+        const double a = key(v, sl.best), b = key(v, sl.second);
+        if (a < k1) {
+          k2 = std::min(k1, b);
+          k1 = a;
+          bv = v;
+        } else {
+          k2 = std::min(k2, a);
+        }
+      }
+      if (bv < 0) return false;  // fits nowhere
+      const double regret = k2 - k1;  // inf: one place only, so first
+      if (regret > pick_regret || (regret == pick_regret && k1 < pick_key)) {
+        pick = i;
+        pick_v = bv;
+        pick_regret = regret;
+        pick_key = k1;
+      }
+    }
+    const Slot sl = slots[pick][static_cast<std::size_t>(pick_v)];
+    const int atom = atoms[pick];
+    auto& r = s.seq[static_cast<std::size_t>(pick_v)];
+    r.insert(r.begin() + sl.pos, schedule::Step{atom, sl.option});
+    if (!rank.empty()) rank[static_cast<std::size_t>(atom)] = sl.rank;
+    est[static_cast<std::size_t>(pick_v)] += sl.delta;
+    atoms.erase(atoms.begin() + static_cast<std::ptrdiff_t>(pick));
+    slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(pick));
+    win.erase(win.begin() + static_cast<std::ptrdiff_t>(pick));
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      const auto& vs = p.atoms[static_cast<std::size_t>(atoms[i])].vehicles;
+      if (!rank.empty() && narrow(win[i], atoms[i], atom, sl.rank, ti)) {
+        for (int v : vs) refresh(i, v);
+      } else if (std::binary_search(vs.begin(), vs.end(), pick_v)) {
+        refresh(i, pick_v);
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace spaplan::lns::detail

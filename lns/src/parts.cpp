@@ -1,0 +1,164 @@
+#include "parts.hpp"
+
+#include <algorithm>
+
+#include "spaplan/schedule/structure.hpp"
+
+namespace spaplan::lns::detail {
+
+// ------------------------------------------------------------------ Rng
+
+namespace {
+std::uint64_t splitmix(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+}  // namespace
+
+Rng::Rng(std::uint64_t seed) {
+  for (auto& w : s_) w = splitmix(seed);
+}
+
+std::uint64_t Rng::next() {
+  const std::uint64_t out = rotl(s_[1] * 5, 7) * 9;
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = rotl(s_[3], 45);
+  return out;
+}
+
+int Rng::below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+
+double Rng::unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+// ------------------------------------------------------------ TermIndex
+
+TermIndex::TermIndex(const spec::Term& t, int atoms)
+    : joint_(static_cast<std::size_t>(atoms), -1), path_(static_cast<std::size_t>(atoms)) {
+  std::vector<std::pair<int, int>> path;
+  index(t, path);
+  int blocks = 0;
+  for (const NodeSpan& n : nodes_) {
+    if (n.op == spec::Op::Alt) alts_.push_back(n);
+    if (n.op == spec::Op::Seq || n.op == spec::Op::Sync || n.op == spec::Op::StartAfter) seqs_.push_back(n);
+    if (n.op != spec::Op::Sync) continue;
+    // An atom is initial in at most one block: init() never enters a later
+    // operand of an `S`.
+    for (std::size_t k = 1; k < n.term->kids.size(); ++k) {
+      std::vector<int> init;
+      schedule::structure::init_all(n.term->kids[k], init);
+      for (int a : init) joint_[static_cast<std::size_t>(a)] = blocks;
+      ++blocks;
+    }
+  }
+}
+
+int TermIndex::index(const spec::Term& t, std::vector<std::pair<int, int>>& path) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back({});
+  nodes_[id].op = t.op;
+  nodes_[id].term = &t;
+  if (t.is_atom()) {
+    path_[static_cast<std::size_t>(t.atom)] = path;
+    nodes_[id].lo = t.atom;
+    nodes_[id].hi = t.atom + 1;
+    return id;
+  }
+  std::vector<int> kid_lo;
+  int lo = -1, hi = -1;
+  for (std::size_t k = 0; k < t.kids.size(); ++k) {
+    path.push_back({id, static_cast<int>(k)});
+    const int kid = index(t.kids[k], path);
+    path.pop_back();
+    kid_lo.push_back(nodes_[kid].lo);
+    if (lo < 0) lo = nodes_[kid].lo;
+    hi = nodes_[kid].hi;
+  }
+  kid_lo.push_back(hi);
+  nodes_[id].lo = lo;
+  nodes_[id].hi = hi;
+  nodes_[id].kid_lo = std::move(kid_lo);
+  return id;
+}
+
+bool TermIndex::before(int x, int y) const {
+  const auto& px = path_[static_cast<std::size_t>(x)];
+  const auto& py = path_[static_cast<std::size_t>(y)];
+  std::size_t i = 0;
+  while (i < px.size() && i < py.size() && px[i] == py[i]) ++i;
+  if (i >= px.size() || i >= py.size()) return false;
+  const spec::Op op = nodes_[static_cast<std::size_t>(px[i].first)].op;
+  const bool ordered = op == spec::Op::Seq || op == spec::Op::Sync || op == spec::Op::StartAfter;
+  return ordered && px[i].second < py[i].second;
+}
+
+void TermIndex::select_under(const spec::Term& t, std::vector<char>& selected, Rng& rng) const {
+  if (t.is_atom()) {
+    selected[static_cast<std::size_t>(t.atom)] = 1;
+  } else if (t.op == spec::Op::Alt) {
+    select_under(t.kids[static_cast<std::size_t>(rng.below(static_cast<int>(t.kids.size())))], selected, rng);
+  } else {
+    for (const auto& k : t.kids) select_under(k, selected, rng);
+  }
+}
+
+// ----------------------------------------------------------------- Legs
+
+Legs::Legs(const schedule::Problem& p) : p_(p) {
+  const mission::Mission& m = p.m();
+  for (const auto& a : p.atoms) {
+    first_.push_back(ids_);
+    std::vector<Choice> cs;
+    for (int v : a.vehicles) {
+      const auto& opts = m.options(a.task, v);
+      for (std::size_t o = 0; o < opts.size(); ++o)
+        cs.push_back({v, static_cast<int>(o), opts[o].entry, opts[o].exit, opts[o].duration});
+    }
+    ids_ += static_cast<int>(cs.size());
+    choices_.push_back(std::move(cs));
+  }
+}
+
+const Choice& Legs::choice(int atom, int vehicle, int option) const {
+  for (const Choice& c : choices_[static_cast<std::size_t>(atom)])
+    if (c.vehicle == vehicle && c.option == option) return c;
+  return choices_[static_cast<std::size_t>(atom)].front();  // unreachable for a plan of the problem
+}
+
+double Legs::time(int v, int a, int oa, int b, int ob) {
+  auto id = [&](int atom, int option, int vehicle) {
+    const auto& cs = choices_[static_cast<std::size_t>(atom)];
+    for (std::size_t i = 0; i < cs.size(); ++i)
+      if (cs[i].vehicle == vehicle && cs[i].option == option) return first_[static_cast<std::size_t>(atom)] + static_cast<int>(i);
+    return first_[static_cast<std::size_t>(atom)];
+  };
+  const auto n = static_cast<std::uint64_t>(ids_ + 1);
+  const std::uint64_t from = a < 0 ? 0 : static_cast<std::uint64_t>(id(a, oa, v)) + 1;
+  const std::uint64_t key = (static_cast<std::uint64_t>(v) * n + from) * n + static_cast<std::uint64_t>(id(b, ob, v));
+  if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+  const mission::Mission& m = p_.m();
+  const mission::Point src = a < 0 ? m.vehicle(v).position : choice(a, v, oa).exit;
+  const double t = m.travel_time(v, src, choice(b, v, ob).entry);
+  memo_.emplace(key, t);
+  return t;
+}
+
+double Legs::route(int v, const std::vector<schedule::Step>& s) {
+  double total = 0;
+  int pa = -1, po = 0;
+  for (const auto& st : s) {
+    total += time(v, pa, po, st.atom, st.option) + choice(st.atom, v, st.option).duration;
+    pa = st.atom;
+    po = st.option;
+  }
+  return total;
+}
+
+}  // namespace spaplan::lns::detail

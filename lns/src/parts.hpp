@@ -1,0 +1,120 @@
+// The parts of the neighbourhood search: the term read for what moves need
+// (which atoms a vehicle must fly in which order, the `+` nodes and the
+// operands of `.` and `S`), a seeded generator, the plan being changed, and
+// the removal and insertion moves.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/timing.hpp"
+
+namespace spaplan::lns::detail {
+
+// xoshiro256** seeded by splitmix64: the same numbers on every platform
+// (the standard distributions are not specified bit for bit).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed);
+  std::uint64_t next();
+  int below(int n);  // uniform in [0, n), n > 0
+  double unit();     // uniform in [0, 1)
+
+ private:
+  std::uint64_t s_[4];
+};
+
+// A node of the term with the range of atom indices below it (atoms are
+// numbered in written order, so every subterm's atoms are contiguous).
+struct NodeSpan {
+  spec::Op op = spec::Op::Atom;
+  int lo = 0, hi = 0;            // atoms [lo, hi)
+  std::vector<int> kid_lo;       // kids' first atoms; kid_lo.back() == hi
+  const spec::Term* term = nullptr;
+};
+
+class TermIndex {
+ public:
+  explicit TermIndex(const spec::Term& t, int atoms);
+  // Whether a vehicle flying both must fly x before y: they sit in
+  // different operands of a `.`, `S` or `~`, x's first (a vehicle cannot
+  // start y after x has started or ended while flying y first).
+  bool before(int x, int y) const;
+  const std::vector<NodeSpan>& alts() const { return alts_; }
+  // The `.`, `S` and `~` nodes.
+  const std::vector<NodeSpan>& sequences() const { return seqs_; }
+  // The block after an `S` whose initial objectives the atom is one of
+  // (they start at one instant, so on different vehicles); -1: none.
+  int joint(int atom) const { return joint_[static_cast<std::size_t>(atom)]; }
+  // Selects every atom of the subterm, choosing a branch of each `+` with rng.
+  void select_under(const spec::Term& t, std::vector<char>& selected, Rng& rng) const;
+
+ private:
+  int index(const spec::Term& t, std::vector<std::pair<int, int>>& path);
+  std::vector<NodeSpan> nodes_;
+  std::vector<NodeSpan> alts_, seqs_;
+  std::vector<int> joint_;
+  // path_[a]: (node, kid) pairs from the root down to atom a.
+  std::vector<std::vector<std::pair<int, int>>> path_;
+};
+
+// A way to fly an atom: the vehicle and the option of its task.
+struct Choice {
+  int vehicle = 0, option = 0;
+  mission::Point entry, exit;
+  double duration = 0;
+};
+
+// The plan under change: per vehicle its (atom, option) sequence and which
+// atoms are selected.
+struct Solution {
+  std::vector<std::vector<schedule::Step>> seq;
+  std::vector<char> selected;
+  std::vector<double> start;  // by atom, from its timing (NaN: not placed)
+  double cost = 0;
+};
+
+// A global order of the placed objectives that every vehicle's sequence and
+// the term's order (`.`, `S`, `~`) agree with, as ranks by atom (NaN: not
+// placed): Kahn's algorithm over those arcs, the earliest start first.
+// Empty when the arcs form a cycle (a plan the timing would reject).
+std::vector<double> global_order(const Solution& s, const TermIndex& ti);
+
+// Travel times between choices, computed once each (keep-out routing and
+// Dubins legs are not cheap).
+class Legs {
+ public:
+  explicit Legs(const schedule::Problem& p);
+  const std::vector<Choice>& choices(int atom) const { return choices_[atom]; }
+  const Choice& choice(int atom, int vehicle, int option) const;
+  // From the exit of (atom a, option oa) to the entry of (b, ob) on vehicle
+  // v; a < 0: from v's start position.
+  double time(int v, int a, int oa, int b, int ob);
+  // Travel and task time of v's sequence, ignoring waits.
+  double route(int v, const std::vector<schedule::Step>& s);
+
+ private:
+  const schedule::Problem& p_;
+  std::vector<std::vector<Choice>> choices_;
+  std::vector<int> first_;  // per atom, its first choice's global id
+  int ids_ = 0;
+  std::unordered_map<std::uint64_t, double> memo_;
+};
+
+// Removal moves (docs/algorithms.md): each returns the atoms taken out of the
+// sequences; the alternative move also changes the selection.
+enum class Removal { Random, Related, Route, Worst, Operand, Alternative };
+constexpr int kRemovals = 6;
+std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti, Legs& legs, Rng& rng);
+
+// Puts the atoms back (cheapest-insertion with regret, estimated by travel
+// and task time) where the order `rank` (from global_order; empty: none)
+// can be kept: an atom goes between the ranks of the atoms the term puts
+// before and after it, so that vehicles and term still agree on one order;
+// false when an atom fits nowhere. With `noise`, the estimates are noised.
+bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& s, const TermIndex& ti, Legs& legs,
+                  std::vector<double> rank, Rng* noise);
+
+}  // namespace spaplan::lns::detail

@@ -1,0 +1,131 @@
+// The neighbourhood search (issue 14): never worse than the plan it starts
+// from, always a plan the verifier accepts, the same plan for the same seed,
+// and the enumerate optimum on most small instances within a small budget.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <string>
+
+#include "spaplan/bench/generator.hpp"
+#include "spaplan/bnb/planners.hpp"
+#include "spaplan/lns/lns.hpp"
+#include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/schedule/verify.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
+
+using namespace spaplan;
+using schedule::Status;
+
+namespace {
+
+schedule::SolveResult run_lns(const schedule::Problem& p, long long iterations, long long seed = 1) {
+  schedule::SolveOptions o;
+  o.values.set("lns_iterations", iterations);
+  o.values.set("seed", seed);
+  lns::LnsPlanner planner;
+  return planner.solve(p, o, schedule::Termination());
+}
+
+schedule::SolveResult run_greedy(const schedule::Problem& p) {
+  bnb::GreedyPlanner g;
+  return g.solve(p, {}, schedule::Termination());
+}
+
+testing::Instance generated(const std::string& family, int vehicles, int tasks, std::uint64_t seed,
+                            mission::CostKind cost) {
+  return testing::instance_from_scenario(bench::generate({family, vehicles, tasks, seed}), cost);
+}
+
+}  // namespace
+
+TEST_CASE("lns: never worse than the greedy plan, always verified, never claimed optimal") {
+  int runs = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+      for (auto dot : {mission::DotSemantics::Completion, mission::DotSemantics::Assignment}) {
+        const bool timed = seed % 3 == 0;
+        auto in = testing::instance_from_json(testing::random_scenario_json(seed, 2 + seed % 2, 5, cost, timed), cost, dot);
+        INFO(fmt::format("seed {} cost {} dot {} timed {}", seed, mission::to_string(cost), mission::to_string(dot), timed));
+        const auto g = run_greedy(in.problem);
+        const auto r = run_lns(in.problem, 100);
+        REQUIRE(r.ok());
+        CHECK(r.status != Status::Optimal);
+        if (!g.plan) {
+          CHECK_FALSE(r.plan);
+          CHECK(r.status == g.status);
+          continue;
+        }
+        REQUIRE(r.plan);
+        const auto errs = schedule::verify(in.problem, *r.plan);
+        for (const auto& e : errs) UNSCOPED_INFO(e);
+        CHECK(errs.empty());
+        CHECK(r.plan->cost <= g.plan->cost + 1e-9);
+        CHECK(r.plan->lower_bound <= r.plan->cost + 1e-9);
+        CHECK(r.plan->stats["start_cost"].get<double>() == Approx(g.plan->cost));
+        ++runs;
+      }
+    }
+  }
+  CHECK(runs >= 100);
+}
+
+TEST_CASE("lns: the same seed and budget give the same plan") {
+  for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
+    auto in = generated(family, 4, 24, 3, mission::CostKind::Minmax);
+    INFO(family);
+    const auto a = run_lns(in.problem, 300, 7);
+    const auto b = run_lns(in.problem, 300, 7);
+    REQUIRE(a.plan);
+    REQUIRE(b.plan);
+    auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
+    ja["stats"].erase("seconds_to_best");
+    jb["stats"].erase("seconds_to_best");
+    CHECK(ja == jb);
+    CHECK(schedule::verify(in.problem, *a.plan).empty());
+  }
+}
+
+TEST_CASE("lns: improves on the greedy plan of larger instances") {
+  // Not a fixed figure: only that it never loses and, summed over the
+  // families, gains (the greedy dive is far from the optimum at this size).
+  double greedy_total = 0, lns_total = 0;
+  for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
+    for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+      auto in = generated(family, 6, 40, 5, cost);
+      INFO(family << " " << mission::to_string(cost));
+      const auto g = run_greedy(in.problem);
+      const auto r = run_lns(in.problem, 400);
+      REQUIRE(g.plan);
+      REQUIRE(r.plan);
+      CHECK(schedule::verify(in.problem, *r.plan).empty());
+      CHECK(r.plan->cost <= g.plan->cost + 1e-9);
+      greedy_total += g.plan->cost;
+      lns_total += r.plan->cost;
+    }
+  }
+  CHECK(lns_total < greedy_total);
+}
+
+TEST_CASE("lns: finds the enumerate optimum on most small instances") {
+  // A fixed set of 120 random missions (seeds 1-60, both objectives); the
+  // rate asserted is below the one measured (docs/results.md), not luck on
+  // one instance.
+  int cases = 0, found = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+      auto in = testing::instance_from_json(testing::random_scenario_json(seed, 2 + seed % 2, 5, cost), cost);
+      schedule::EnumeratePlanner e;
+      const auto ref = e.solve(in.problem, {}, {});
+      if (ref.status != Status::Optimal) continue;
+      const auto r = run_lns(in.problem, 300);
+      REQUIRE(r.plan);
+      CHECK(r.plan->cost >= ref.plan->cost - 1e-6);
+      ++cases;
+      if (r.plan->cost <= ref.plan->cost + 1e-6) ++found;
+    }
+  }
+  WARN("lns found the optimum on " << found << " of " << cases << " instances");
+  CHECK(cases >= 80);
+  CHECK(found >= 0.9 * cases);
+}
