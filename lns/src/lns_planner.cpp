@@ -32,10 +32,13 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   }
   // A dive the stop cut short keeps its status; its plan is still improved
   // only if time is left (improve polls the same stop).
+  lo.lower_bound = start.lower_bound;
   const LnsResult r = improve(p, *start.best, lo, stop);
   schedule::Status status = schedule::Status::Feasible;
   if (r.stopped) status = stop.reason();
   if (start.status != schedule::Status::Optimal && start.status != schedule::Status::Feasible) status = start.status;
+  // The plan meets a proven bound: that is a proof, whatever stopped what.
+  if (r.met_bound) status = schedule::Status::Optimal;
 
   const schedule::Timing t = schedule::earliest_timing(p, r.best);
   if (!t.feasible) return schedule::SolveResult::failure("lns: internal error: the plan found has no timing: " + t.reason);
@@ -44,9 +47,10 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   plan.stats = {{"iterations", r.stats.iterations}, {"improved", r.stats.improved},
                 {"accepted", r.stats.accepted},     {"untimed", r.stats.untimed},
                 {"start_cost", r.stats.start_cost}, {"seconds_to_best", r.stats.seconds_to_best},
-                {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound}};
+                {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound},
+                {"met_bound", r.met_bound}};
   // The dive's bound is the tree search's root bound: proven, whatever the
-  // improvement does. The search proves nothing more, so never `optimal`.
+  // improvement does; `optimal` only where the plan meets it.
   schedule::finish_plan(p, plan, status, start.lower_bound, o.loiter);
   return schedule::result_of(std::move(plan));
 }
@@ -54,7 +58,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
 schedule::PlannerSpecs LnsPlanner::specs() const {
   schedule::PlannerSpecs s;
   s.name = "lns";
-  s.summary = "the greedy plan improved by adaptive large neighbourhood search: anytime, never claimed optimal";
+  s.summary = "the greedy plan improved by adaptive large neighbourhood search: anytime; optimal only when it meets the root bound";
   s.proves_infeasible = true;  // as greedy: an empty root is a proof
   s.proves_bounds = true;      // the root bound
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
@@ -69,7 +73,8 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
              {"start_cost", StatKind::Number, "lns: the cost of the greedy plan it started from"},
              {"seconds_to_best", StatKind::Seconds, "time to the best plan"},
              {"dive_nodes", StatKind::Count, "lns: nodes of the greedy dive"},
-             {"root_bound", StatKind::Number, "the lower bound at the root"}};
+             {"root_bound", StatKind::Number, "the lower bound at the root"},
+             {"met_bound", StatKind::Flag, "lns: the plan costs the root bound, so it is optimal"}};
   return s;
 }
 

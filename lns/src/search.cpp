@@ -93,7 +93,12 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   // The order insertions keep, from the current plan (recomputed when it changes).
   std::vector<double> rank;
   bool rank_fresh = false;
-  for (long long it = 0; it < o.iterations; ++it) {
+  auto meets_bound = [&](double cost) { return o.lower_bound && *o.lower_bound >= cost - same(cost); };
+  for (long long it = 0; it < o.iterations && !res.met_bound; ++it) {
+    if (meets_bound(best.cost)) {
+      res.met_bound = true;
+      break;
+    }
     if (stop.should_stop(it)) {
       res.stopped = true;
       break;

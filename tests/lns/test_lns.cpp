@@ -39,7 +39,7 @@ testing::Instance generated(const std::string& family, int vehicles, int tasks, 
 
 }  // namespace
 
-TEST_CASE("lns: never worse than the greedy plan, always verified, never claimed optimal") {
+TEST_CASE("lns: never worse than the greedy plan, always verified, optimal only at the bound") {
   int runs = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
@@ -50,7 +50,11 @@ TEST_CASE("lns: never worse than the greedy plan, always verified, never claimed
         const auto g = run_greedy(in.problem);
         const auto r = run_lns(in.problem, 100);
         REQUIRE(r.ok());
-        CHECK(r.status != Status::Optimal);
+        if (r.status == Status::Optimal) {
+          REQUIRE(r.plan);
+          CHECK(r.plan->lower_bound == Approx(r.plan->cost));
+          CHECK(r.plan->stats["met_bound"].get<bool>());
+        }
         if (!g.plan) {
           CHECK_FALSE(r.plan);
           CHECK(r.status == g.status);

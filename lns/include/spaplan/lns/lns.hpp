@@ -19,6 +19,8 @@ struct LnsOptions {
   // limit counts rounds). LnsPlanner leaves it unbounded under a time or
   // node limit unless the option lns_iterations sets it.
   long long iterations = 2000;
+  // A proven lower bound on the optimum: the rounds end when a plan meets it.
+  std::optional<double> lower_bound;
 };
 
 struct LnsStats {
@@ -35,6 +37,7 @@ struct LnsResult {
   double cost = 0;  // of `best`, by schedule::earliest_timing
   LnsStats stats;
   bool stopped = false;  // `stop` fired before the rounds were done
+  bool met_bound = false;  // `best` costs no more than LnsOptions::lower_bound: optimal
 };
 
 // Improves `start` (a plan of p: its atoms a selection of the term, timed
@@ -44,7 +47,8 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
                   const schedule::Termination& stop);
 
 // `--method lns`: the greedy dive, then improve(); status feasible (or the
-// stop's status), lower_bound = the tree search's root bound.
+// stop's status; optimal only when the plan meets the bound),
+// lower_bound = the tree search's root bound.
 class LnsPlanner : public schedule::Planner {
  public:
   schedule::PlannerSpecs specs() const override;
