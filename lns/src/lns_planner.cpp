@@ -1,10 +1,14 @@
 // `--method lns`: the greedy dive's plan, improved by improve().
-#include <limits>
+#include <algorithm>
 
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/lns/lns.hpp"
 
 namespace spaplan::lns {
+
+namespace {
+constexpr long long kStagnation = 5000;
+}  // namespace
 
 schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                         const schedule::Termination& stop) {
@@ -23,12 +27,14 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   }
   LnsOptions lo;
   if (auto s = o.values.get_int("seed")) lo.seed = static_cast<std::uint64_t>(*s);
-  // Without a budget of rounds, a time or node limit is the budget (an
-  // anytime method runs until it); with neither, the default rounds.
+  // A budget of rounds is exactly that many; without one, the rounds go on
+  // until they stagnate (kStagnation, or 100 per atom, in a row without a
+  // new best plan) or a limit fires.
   if (auto n = o.values.get_int("lns_iterations")) {
     lo.iterations = *n;
-  } else if (stop.time_left() || stop.nodes_allowed()) {
-    lo.iterations = std::numeric_limits<long long>::max();
+    lo.stagnation = 0;
+  } else {
+    lo.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
   }
   // A dive the stop cut short keeps its status; its plan is still improved
   // only if time is left (improve polls the same stop).
@@ -63,8 +69,8 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
   s.proves_bounds = true;      // the root bound
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
-  s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "2000",
-                       "lns: destroy-and-repair rounds (unset: 2000, or as many as a time or node limit allows)"});
+  s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
+                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan)"});
   using schedule::StatKind;
   s.stats = {{"iterations", StatKind::Count, "lns: rounds run"},
              {"improved", StatKind::Count, "lns: rounds that found a new best plan"},

@@ -93,12 +93,14 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   // The order insertions keep, from the current plan (recomputed when it changes).
   std::vector<double> rank;
   bool rank_fresh = false;
+  long long last_best = 0;  // the round of the last new best plan
   auto meets_bound = [&](double cost) { return o.lower_bound && *o.lower_bound >= cost - same(cost); };
   for (long long it = 0; it < o.iterations && !res.met_bound; ++it) {
     if (meets_bound(best.cost)) {
       res.met_bound = true;
       break;
     }
+    if (o.stagnation > 0 && it - last_best >= o.stagnation) break;
     if (stop.should_stop(it)) {
       res.stopped = true;
       break;
@@ -121,7 +123,11 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       } else {
         cand.cost = t.cost;
         cand.start = t.start;
+        // How far along the run is: rounds, rounds since the last new best
+        // (the threshold widens again after one), or time.
         double progress = static_cast<double>(it) / static_cast<double>(o.iterations);
+        if (o.stagnation > 0)
+          progress = std::max(progress, static_cast<double>(it - last_best) / static_cast<double>(o.stagnation));
         if (timed) {
           const double used = stop.elapsed();
           progress = std::max(progress, used / (used + stop.time_left().value_or(0) + 1e-9));
@@ -132,6 +138,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
           best = cand;
           ++res.stats.improved;
           res.stats.seconds_to_best = stop.elapsed();
+          last_best = it;
         } else if (cand.cost < cur.cost - same(cur.cost)) {
           score = kScoreBetter;
         } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {

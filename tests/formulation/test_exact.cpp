@@ -36,8 +36,10 @@ schedule::SolveOptions with(const std::vector<std::pair<std::string, std::string
 
 TEST_CASE("exact matches enumerate on the shipped scenarios, by either proof") {
   int checked = 0;
-  for (const std::string& path : testing::scenario_paths()) {
-    for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+  const auto paths = testing::scenario_paths();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
+    for (auto cost : testing::objectives_for(i)) {
       std::optional<testing::Instance> in;
       try {
         in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);

@@ -77,8 +77,10 @@ std::string mission_json(const std::string& spec, const char* vehicles = kVehicl
 
 TEST_CASE("milp matches enumerate on every shipped scenario it can run on") {
   int checked = 0;
-  for (const std::string& path : testing::scenario_paths()) {
-    for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+  const auto paths = testing::scenario_paths();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
+    for (auto cost : testing::objectives_for(i)) {
       std::optional<testing::Instance> in;
       try {
         in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);

@@ -73,6 +73,9 @@ for m in $methods; do
   # limit must say time_limit, not feasible.
   if [ "$m" = greedy ]; then
     check "$m.time1" "feasible optimal" "$scen" --method "$m" --time-limit 1
+  elif [ "$m" = lns ]; then
+    # lns also ends by itself, when its rounds stagnate: then it is feasible.
+    check "$m.time1" "feasible time_limit optimal" "$scen" --method "$m" --time-limit 1
   else
     check "$m.time1" "time_limit optimal" "$scen" --method "$m" --time-limit 1
   fi

@@ -42,8 +42,8 @@ for m in $methods; do
   # SIGINT disposition (a non-interactive shell would start it ignoring
   # SIGINT).
   set -m
-  # lns ends after its default rounds when no limit is given: a budget of
-  # rounds it cannot reach keeps it running.
+  # lns ends by itself when its rounds stagnate: an exact budget of rounds it
+  # cannot reach keeps it running.
   extra=()
   [ "$m" = lns ] && extra=(--lns-iterations 1000000000)
   "$exe" solve "$scen" --method "$m" "${extra[@]}" -o "$out" > "$m.stdout" 2> "$m.stderr" &

@@ -12,6 +12,10 @@ target_include_directories(spaplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(spaplan_test_support PUBLIC Catch2::Catch2 rapidcheck spaplan::schedule fmt::fmt)
 target_link_libraries(spaplan_test_support PRIVATE spaplan_warnings)
 target_compile_definitions(spaplan_test_support PUBLIC SPAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SPAPLAN_SANITIZE)
+  # testing::objectives_for (scenarios.hpp) reads it.
+  target_compile_definitions(spaplan_test_support PUBLIC SPAPLAN_SANITIZED=1)
+endif()
 if(SPAPLAN_TEST_FAST_FLAGS)
   target_compile_options(spaplan_test_support PRIVATE "$<$<CONFIG:RelWithDebInfo>:-O1;-g1>")
 endif()

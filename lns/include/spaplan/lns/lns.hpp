@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "spaplan/schedule/planner.hpp"
@@ -15,10 +16,11 @@ namespace spaplan::lns {
 
 struct LnsOptions {
   std::uint64_t seed = 1;
-  // Destroy-and-repair rounds; the run also ends when `stop` fires (a node
-  // limit counts rounds). LnsPlanner leaves it unbounded under a time or
-  // node limit unless the option lns_iterations sets it.
-  long long iterations = 2000;
+  // Destroy-and-repair rounds at most; the run also ends when `stop` fires
+  // (a node limit counts rounds).
+  long long iterations = std::numeric_limits<long long>::max();
+  // And after this many rounds in a row without a new best plan (0: never).
+  long long stagnation = 2000;
   // A proven lower bound on the optimum: the rounds end when a plan meets it.
   std::optional<double> lower_bound;
 };

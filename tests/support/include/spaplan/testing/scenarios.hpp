@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spaplan/mission/scenario.hpp"
 #include "spaplan/pipeline/scenario.hpp"  // pipeline::load_scenario (JSON files and UxAS folders)
 
 namespace spaplan::testing {
@@ -32,6 +33,22 @@ inline std::vector<std::string> scenario_paths() {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// The objectives the MILP and `exact` differential tests check the i-th
+// shipped scenario with: both; in the sanitizer build one, alternating, so
+// that every scenario and both objectives are still checked. There these
+// tests are Cbc's work (its LU factorization allocates and frees large
+// arrays, which ASan's allocator maps and unmaps each time: ten times
+// slower than the normal build, 0.7% of it in our code; docs/reliability.md,
+// "CI time"), and the normal build, in the same CI run, checks both.
+inline std::vector<mission::CostKind> objectives_for(std::size_t i) {
+#ifdef SPAPLAN_SANITIZED
+  return {i % 2 == 0 ? mission::CostKind::Cumulative : mission::CostKind::Minmax};
+#else
+  (void)i;
+  return {mission::CostKind::Cumulative, mission::CostKind::Minmax};
+#endif
 }
 
 }  // namespace spaplan::testing
