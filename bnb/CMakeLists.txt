@@ -4,6 +4,7 @@ spaplan_add_library(bnb
   src/tree_search.cpp
   src/engine_setup.cpp
   src/engine_moves.cpp
+  src/engine_joint.cpp
   src/engine_bounds.cpp
   src/engine_search.cpp
   src/planner_util.cpp

@@ -11,7 +11,9 @@
 // The engine's parts, one file each: engine_setup.cpp (the term compiled
 // into nodes, objectives and travel tables), engine_moves.cpp (the state
 // and the moves of a node), engine_bounds.cpp (the lower bounds),
-// engine_search.cpp (the depth-first driver, leaves, dominance, limits).
+// engine_joint.cpp (joint starts after `S`, a wide one branched one pick
+// per level), engine_search.cpp (the depth-first driver, leaves, dominance,
+// limits).
 #pragma once
 
 #include <algorithm>
@@ -38,9 +40,10 @@ using spec::Term;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// More joint (synchronized) moves than this at one node: refuse rather than
-// exhaust memory on a pathological `S` block.
-constexpr std::size_t kMaxJointMoves = 1'000'000;
+// Same-instant orders of one joint start's objectives on one vehicle (only
+// with zero durations and zero travel between them) tried per choice of
+// objectives; past it the rest are cut and nothing is claimed (add_joint()).
+constexpr std::size_t kMaxOrders = 100'000;
 // Precomputed travel tables and predecessor lists up to this many entries.
 constexpr std::size_t kMaxTable = std::size_t{16} << 20;
 constexpr std::size_t kMaxPredTable = std::size_t{8} << 20;
@@ -87,9 +90,12 @@ struct Obj {
   mission::Point entry, exit;
 };
 
+// A move: single (obj >= 0, sync < 0), a whole joint start (obj < 0, its
+// objectives in the depth's pool), or one pick of a joint start branched
+// lazily (obj >= 0 and sync >= 0: obj is held for the block's common start).
 struct Child {
-  int obj = -1;     // single move; -1 for a joint move
-  int sync = -1;    // joint move: the Sync node whose block starts
+  int obj = -1;     // single move or pick; -1 for a joint move
+  int sync = -1;    // joint move or pick: the Sync node whose block starts
   int first = 0;    // joint move: objectives in the depth's pool
   int count = 0;
   double start = 0;
@@ -205,13 +211,34 @@ class Engine {
     return s >= 0 && active_[s] == init_kid_[a] && !jdone_[s];
   }
   double completion(int v) const { return vcount_[v] > 0 || has_flown_[v] ? vready_[v] : 0.0; }
+  double arrival(int j) const {
+    const int v = objs_[j].vehicle;
+    return vready_[v] + travel(v, vloc_[v], j);
+  }
   void place(int j, double t);
+  void choose_alts(int a);
   void collect(int n);
   void init_sets(int n, std::vector<std::vector<int>>& out) const;
 
+  // ---------------------------------------------------- joint starts (S)
+  // engine_joint.cpp; docs/algorithms.md ("Joint starts after S").
+  double joint_count(int n) const;
+  int next_slot(int n, int extra) const;
+  void slot_atoms(int n, std::vector<int>& out) const;
+  int joint_need(int n, int extra) const;
+  double joint_reach(int n) const;
+  double joint_start() const;
+  void gen_slot(int s, int depth, double floor, double sumc, double maxc);
+  void add_joint(int s, std::vector<int>& combo, int depth, double floor, double sumc, double maxc);
+  void note_conflict(int s, const std::vector<int>& combo, int x, int y);
+  void note_width(int s, int need, int nfree);
+  void hold(int s, int j);
+  void end_joint();
+  double node_bound();
+
   // --------------------------------------------------------------- search
   bool generate(int depth, bool canonical);
-  void gen_joint(int s, int depth, bool canonical, double sumc, double maxc);
+  void gen_joint(int s, int depth, double floor, double sumc, double maxc);
   void apply(const Child& c, int depth);
   void apply_move(const Child& c, const int* joint);
   bool regenerate(int depth);
@@ -231,6 +258,9 @@ class Engine {
   bool search();
   void greedy_descent();
   bool dominated();
+  bool play(int& depth, const std::vector<int>& want);
+  bool moves_here(int depth, std::vector<std::vector<int>>& out);
+  std::vector<int> move_atoms(const Child& c, int depth) const;
 
   const Problem& p_;
   const mission::Mission& m_;
@@ -284,6 +314,19 @@ class Engine {
   std::vector<int> placed_, dead_, aobj_, done_, donecnt_, active_, chosen_, jdone_, vloc_, vcount_, seqlen_;
   std::vector<double> astart_, prev_end_, cur_end_, vready_;
   std::vector<std::vector<int>> seq_;
+  // A joint start in progress (picks held, not placed; engine_joint.cpp):
+  // its Sync node (-1: none), the held objectives jpick_[0, jcount_), and
+  // by vehicle the picks held, those of positive duration, their least
+  // arrival and their total duration; over the picks: the latest atom
+  // bound, the latest arrival or atom bound, and per-vehicle sums for the
+  // children's keys.
+  int jsync_ = -1;
+  int jcount_ = 0;
+  std::vector<int> jpick_, held_, jvn_, jvpos_;
+  std::vector<double> jvt_, jvdur_;
+  double jta_ = -kInf, jtmax_ = -kInf;
+  int jveh_ = 0;
+  double jsumdur_ = 0, jsumcomp_ = 0, jmaxdur_ = 0;
   double last_start_ = -kInf;
   bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`
   double pending_lb_ = kNaN;  // the bound of the child applied last, if known (enter() uses it)
@@ -293,7 +336,7 @@ class Engine {
   std::vector<std::pair<double*, double>> dtrail_;
 
   // Scratch.
-  std::vector<int> enabled_, pending_;
+  std::vector<int> enabled_, pending_, slot_cands_, combo_;
   std::vector<int> units_;
   std::vector<double> units_w_;  // by entry of units_: its remaining work (as in W_in)
   // Units inside an undecided `+` of composite branches: maybe never flown,
@@ -342,10 +385,12 @@ class Engine {
   schedule::Assignment dead_assign_;
   std::optional<schedule::TimingStart> timing_start_;  // leaf timing of a search that starts mid-mission
   std::string infeasible_reason();
+  std::string cut_reason() const;
   double stop_lb_ = kInf;
   // The least relaxed cost of a leaf whose exact timing hit its budget: its
   // assignment may be feasible, or cheaper, than the timing said.
   double trunc_lb_ = kInf;
+  long long cut_orders_ = 0;  // joint choices whose same-instant orders were cut (kMaxOrders)
 };
 
 }  // namespace spaplan::bnb::detail

@@ -1,5 +1,6 @@
 // The search state (place, collect, initial sets) and the moves of a node:
-// single and joint (after `S`) children.
+// single and joint (after `S`) children (wide joint starts: engine_joint.cpp);
+// the moves offered along a trace (for tests).
 #include <fmt/format.h>
 
 #include "engine.hpp"
@@ -23,16 +24,7 @@ void Engine::place(int j, double t) {
   set_d(vready_[v], e);
   set_i(vcount_[v], vcount_[v] + 1);
   set_d(prefix_sum_, prefix_sum_ + t);
-  for (const auto& [n, k] : alt_anc_[a]) {
-    if (chosen_[n] >= 0) continue;
-    set_i(chosen_[n], k);
-    // The other branches are out of the plan for good (on this path).
-    for (std::size_t i = 0; i < nodes_[n].kids.size(); ++i) {
-      if (static_cast<int>(i) == k) continue;
-      const Node& K = nodes_[nodes_[n].kids[i]];
-      for (int q = K.lo; q < K.hi; ++q) set_i(dead_[term_atoms_[q]], 1);
-    }
-  }
+  choose_alts(a);
   for (int n : serial_anc_[a])
     if (e > cur_end_[n]) set_d(cur_end_[n], e);
   // Completion propagates up: a serial node moves to its next kid (whose
@@ -62,6 +54,21 @@ void Engine::place(int j, double t) {
     }
     set_i(done_[pn], 1);
     x = pn;
+  }
+}
+
+// Every `+` above atom a takes a's branch (a joint start's pick does so
+// before its atom is placed).
+void Engine::choose_alts(int a) {
+  for (const auto& [n, k] : alt_anc_[a]) {
+    if (chosen_[n] >= 0) continue;
+    set_i(chosen_[n], k);
+    // The other branches are out of the plan for good (on this path).
+    for (std::size_t i = 0; i < nodes_[n].kids.size(); ++i) {
+      if (static_cast<int>(i) == k) continue;
+      const Node& K = nodes_[nodes_[n].kids[i]];
+      for (int q = K.lo; q < K.hi; ++q) set_i(dead_[term_atoms_[q]], 1);
+    }
   }
 }
 
@@ -119,7 +126,6 @@ void Engine::init_sets(int n, std::vector<std::vector<int>>& out) const {
         std::vector<std::vector<int>> next;
         for (const auto& x : acc)
           for (const auto& y : kid) {
-            if (next.size() > kMaxJointMoves) break;
             std::vector<int> u;
             std::merge(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(u));
             next.push_back(std::move(u));
@@ -141,15 +147,20 @@ bool Engine::generate(int depth, bool canonical) {
   auto& kids = buf_[depth];
   kids.clear();
   pool_[depth].clear();
-  enabled_.clear();
-  pending_.clear();
-  collect(root_);
   double sumc = 0, maxc = 0;
   for (int v = 0; v < V_; ++v) {
     sumc += completion(v);
     maxc = std::max(maxc, completion(v));
   }
   const double floor = canonical ? last_start_ - tol(last_start_) : -kInf;
+  // In the middle of a joint start: only its next pick.
+  if (jsync_ >= 0) {
+    gen_slot(jsync_, depth, floor, sumc, maxc);
+    return error_.empty();
+  }
+  enabled_.clear();
+  pending_.clear();
+  collect(root_);
   int order = 0;
   for (int a : enabled_) {
     const double ab = atom_bound(a);
@@ -169,114 +180,32 @@ bool Engine::generate(int depth, bool canonical) {
     }
   }
   for (int s : pending_) {
-    gen_joint(s, depth, canonical, sumc, maxc);
+    if (joint_count(nodes_[s].kids[active_[s]]) <= static_cast<double>(o_.joint_eager))
+      gen_joint(s, depth, floor, sumc, maxc);
+    else
+      gen_slot(s, depth, floor, sumc, maxc);
     if (!error_.empty()) return false;
   }
   return true;
 }
 
-// Joint moves for the pending block of Sync node s: every init set, every
-// vehicle/option per atom, and (when one vehicle flies several atoms of the
-// set, possible only with zero durations and zero travel between them)
-// every order of those atoms; the common start is the latest of the
-// individual earliest starts.
-void Engine::gen_joint(int s, int depth, bool canonical, double sumc, double maxc) {
-  auto& kids = buf_[depth];
-  auto& pool = pool_[depth];
+// Joint moves for the pending block of Sync node s, all at once (a block
+// with few joint choices, see gen_slot() for the others): every init set
+// and every vehicle/option per atom (add_joint() tries the orders on one
+// vehicle and the common start).
+void Engine::gen_joint(int s, int depth, double floor, double sumc, double maxc) {
   std::vector<std::vector<int>> sets;
   init_sets(nodes_[s].kids[active_[s]], sets);
-  const double floor = canonical ? last_start_ - tol(last_start_) : -kInf;
-  std::size_t made = 0;
-  std::vector<int> pick, combo, perm_vehicles;
+  std::vector<int> pick;
   for (const auto& set : sets) {
     const std::size_t k = set.size();
     pick.assign(k, 0);
-    for (;;) {
-      combo.clear();
-      for (std::size_t i = 0; i < k; ++i) combo.push_back(atom_objs_[set[i]][pick[i]]);
-      // Group by vehicle (stable: by vehicle, then objective id).
-      std::sort(combo.begin(), combo.end(), [&](int x, int y) {
-        return objs_[x].vehicle != objs_[y].vehicle ? objs_[x].vehicle < objs_[y].vehicle : x < y;
-      });
-      // Enumerate the orders within each vehicle group (odometer of
-      // permutations, usually all groups have one objective).
-      std::vector<std::pair<std::size_t, std::size_t>> groups;
-      for (std::size_t i = 0; i < combo.size();) {
-        std::size_t e = i;
-        while (e < combo.size() && objs_[combo[e]].vehicle == objs_[combo[i]].vehicle) ++e;
-        groups.push_back({i, e});
-        i = e;
-      }
-      for (;;) {
-        // Evaluate this order (counted: most combinations of a large block
-        // put two objectives on one vehicle and are never made).
-        if (++made > kMaxJointMoves) {
-          error_ = fmt::format("the synchronized start after `S` at {}:{} has more than {} joint choices",
-                               nodes_[s].term ? nodes_[s].term->loc.line : 1,
-                               nodes_[s].term ? nodes_[s].term->loc.column : 1, kMaxJointMoves);
-          return;
-        }
-        double T = -kInf;
-        bool ok = true;
-        double maxend = -kInf, newsum = sumc, newmax = maxc;
-        for (const auto& [gb, ge] : groups) {
-          const int v = objs_[combo[gb]].vehicle;
-          T = std::max(T, vready_[v] + travel(v, vloc_[v], combo[gb]));
-          for (std::size_t i = gb; i + 1 < ge && ok; ++i) {
-            // Same vehicle, same instant: only with no time in between.
-            if (objs_[combo[i]].dur + travel(v, objs_[combo[i]].local, combo[i + 1]) > 0) ok = false;
-          }
-          if (!ok && dead_end_.empty()) {
-            // Keep the conflicting partial plan: its timing explains why.
-            dead_assign_.sequences.assign(V_, {});
-            for (int u = 0; u < V_; ++u)
-              for (int q = 0; q < seqlen_[u]; ++q)
-                dead_assign_.sequences[u].push_back({objs_[seq_[u][q]].atom, objs_[seq_[u][q]].option});
-            for (int j : combo) dead_assign_.sequences[objs_[j].vehicle].push_back({objs_[j].atom, objs_[j].option});
-            dead_end_ = fmt::format(
-                "no timing exists: {} (atom {}) and {} (atom {}) must start at the same instant (`S` at {}:{}) but "
-                "are both flown by {}",
-                p_.atoms[objs_[combo[gb]].atom].text, objs_[combo[gb]].atom, p_.atoms[objs_[combo[gb + 1]].atom].text,
-                objs_[combo[gb + 1]].atom, nodes_[s].term ? nodes_[s].term->loc.line : 1,
-                nodes_[s].term ? nodes_[s].term->loc.column : 1, m_.vehicle(v).id);
-          }
-          if (!ok) break;
-        }
-        if (ok) {
-          for (int j : combo) T = std::max(T, atom_bound(objs_[j].atom));
-          for (const auto& [gb, ge] : groups) {
-            const int v = objs_[combo[gb]].vehicle;
-            double e = T;
-            for (std::size_t i = gb; i < ge; ++i) e += objs_[combo[i]].dur;
-            maxend = std::max(maxend, e);
-            newsum += e - completion(v);
-            newmax = std::max(newmax, e);
-          }
-          if (T >= floor) {
-            Child c;
-            c.sync = s;
-            c.first = static_cast<int>(pool.size());
-            c.count = static_cast<int>(combo.size());
-            pool.insert(pool.end(), combo.begin(), combo.end());
-            c.start = T;
-            c.key1 = minmax_ ? newmax : newsum;
-            c.key2 = maxend;
-            c.order = static_cast<int>(kids.size());
-            kids.push_back(c);
-          }
-        }
-        // Next order: advance the first group that has one.
-        bool more = false;
-        for (const auto& [gb, ge] : groups) {
-          if (ge - gb < 2) continue;
-          auto b = combo.begin() + static_cast<std::ptrdiff_t>(gb), e = combo.begin() + static_cast<std::ptrdiff_t>(ge);
-          if (std::next_permutation(b, e)) {
-            more = true;
-            break;
-          }
-        }
-        if (!more) break;
-      }
+    bool any = true;
+    for (std::size_t i = 0; i < k; ++i) any = any && !atom_objs_[set[i]].empty();
+    while (any) {
+      combo_.clear();
+      for (std::size_t i = 0; i < k; ++i) combo_.push_back(atom_objs_[set[i]][pick[i]]);
+      add_joint(s, combo_, depth, floor, sumc, maxc);
       // Next combination of vehicle/option choices.
       std::size_t i = 0;
       for (; i < k; ++i) {
@@ -295,15 +224,93 @@ void Engine::apply(const Child& c, int depth) {
 
 void Engine::apply_move(const Child& c, const int* joint) {
   floor_reset_ = false;
+  if (c.obj >= 0 && c.sync >= 0) {
+    // A pick: nothing is placed, nothing starts yet (the floor stays).
+    hold(c.sync, c.obj);
+    return;
+  }
   if (c.obj >= 0) {
     place(c.obj, c.start);
   } else {
     set_i(jdone_[c.sync], 1);
+    if (jsync_ >= 0) end_joint();
     for (int i = 0; i < c.count; ++i) place(joint[i], c.start);
   }
   // After a move that completes a part of a `.` (assignment semantics) the
   // next move may start earlier (docs/algorithms.md, "Canonical traces").
   set_d(last_start_, floor_reset_ ? -kInf : c.start);
+}
+
+// ------------------------------------------------------ offered_moves()
+
+std::vector<int> Engine::move_atoms(const Child& c, int depth) const {
+  std::vector<int> s;
+  if (c.obj >= 0) {
+    s.push_back(objs_[c.obj].atom);
+  } else {
+    for (int q = 0; q < c.count; ++q) s.push_back(objs_[pool_[depth][c.first + q]].atom);
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// Plays the move with atom set `want` (its first feasible vehicle/option
+// choice; a joint start picked lazily takes as many levels as it has
+// objectives).
+bool Engine::play(int& depth, const std::vector<int>& want) {
+  if (!generate(depth, false)) return false;
+  for (std::size_t i = 0; i < buf_[depth].size(); ++i) {
+    const Child c = buf_[depth][i];
+    const bool pick = c.obj >= 0 && c.sync >= 0;
+    if (!pick) {
+      if (move_atoms(c, depth) != want) continue;
+      apply(c, depth);
+      ++depth;
+      return true;
+    }
+    if (!std::binary_search(want.begin(), want.end(), objs_[c.obj].atom)) continue;
+    const Mark mk = mark();
+    apply(c, depth);
+    ++depth;
+    if (play(depth, want)) return true;
+    --depth;
+    undo(mk);
+  }
+  return false;
+}
+
+// The atom sets of the complete moves from here, joint picks expanded.
+bool Engine::moves_here(int depth, std::vector<std::vector<int>>& out) {
+  if (!generate(depth, false)) return false;
+  for (std::size_t i = 0; i < buf_[depth].size(); ++i) {
+    const Child c = buf_[depth][i];
+    if (c.obj >= 0 && c.sync >= 0) {
+      const Mark mk = mark();
+      apply(c, depth);
+      const bool ok = moves_here(depth + 1, out);
+      undo(mk);
+      if (!ok) return false;
+      continue;
+    }
+    out.push_back(move_atoms(c, depth));
+  }
+  return true;
+}
+
+std::optional<std::vector<std::vector<int>>> Engine::offered(const std::vector<std::vector<int>>& prefix) {
+  std::string err;
+  if (!setup(err)) return std::nullopt;
+  int depth = 0;
+  for (const auto& mv : prefix) {
+    std::vector<int> want = mv;
+    std::sort(want.begin(), want.end());
+    if (!play(depth, want)) return std::nullopt;
+  }
+  std::vector<std::vector<int>> out;
+  if (!moves_here(depth, out)) return std::nullopt;
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace spaplan::bnb::detail

@@ -115,7 +115,7 @@ int Engine::enter(int depth) {
   if (limits()) {
     // This node is open: its bound covers its whole subtree (a leaf that was
     // not evaluated: its cost, which the search's times bound from below).
-    if (!failed_) stop_lb_ = std::min(stop_lb_, done_[root_] ? leaf_cost() : bound());
+    if (!failed_) stop_lb_ = std::min(stop_lb_, node_bound());
     return -1;
   }
   if (done_[root_]) {
@@ -124,12 +124,13 @@ int Engine::enter(int depth) {
   }
   const double known = pending_lb_;
   pending_lb_ = kNaN;
-  const double lb = std::isnan(known) ? bound() : known;
+  const double lb = std::isnan(known) ? node_bound() : known;
   if (lb >= prune_ - tol(prune_)) {
     ++st_.pruned;
     return 0;
   }
-  if (dominated()) {
+  // Mid-joint states are not complete partial schedules: no dominance.
+  if (jsync_ < 0 && dominated()) {
     ++st_.pruned;
     ++st_.dominated;
     return 0;
@@ -161,7 +162,7 @@ void Engine::order_children(int depth) {
       }
       const Mark mk = mark();
       apply(c, depth);
-      c.lb = done_[root_] ? leaf_cost() : bound();
+      c.lb = node_bound();
       // The bound alone prefers children that postpone work; adding the
       // resulting cost found optima earlier on the layered missions
       // (docs/results.md).
@@ -251,7 +252,7 @@ bool Engine::search() {
       for (std::size_t q = next[d]; q < buf_[d].size(); ++q) {
         const Mark m2 = mark();
         apply(buf_[d][q], d);
-        stop_lb_ = std::min(stop_lb_, done_[root_] ? leaf_cost() : bound());
+        stop_lb_ = std::min(stop_lb_, node_bound());
         undo(m2);
       }
     }
@@ -317,6 +318,12 @@ bool Engine::setup(std::string& err) {
   vcount_.assign(V_, 0);
   seqlen_.assign(V_, 0);
   vready_ = start_ready_;
+  jpick_.assign(term_atoms_.size() + 1, -1);
+  held_.assign(A_, 0);
+  jvn_.assign(V_, 0);
+  jvpos_.assign(V_, 0);
+  jvt_.assign(V_, 0.0);
+  jvdur_.assign(V_, 0.0);
   seq_.assign(V_, std::vector<int>(term_atoms_.size() + 1, -1));
   best_seq_.assign(V_, {});
   best_start_.assign(A_, kNaN);
@@ -335,6 +342,7 @@ bool Engine::setup(std::string& err) {
     active_[0] = 1;
     prev_end_[0] = release_;
   }
+  // Every level places or holds (a joint start's pick) at least one atom.
   const std::size_t depth_max = term_atoms_.size() + 2;
   buf_.resize(depth_max);
   pool_.resize(depth_max);
@@ -363,42 +371,15 @@ double Engine::root_bound_only() {
   return bound();
 }
 
-std::optional<std::vector<std::vector<int>>> Engine::offered(const std::vector<std::vector<int>>& prefix) {
-  std::string err;
-  if (!setup(err)) return std::nullopt;
-  auto sets_of = [&](int depth) {
-    std::vector<std::pair<std::vector<int>, int>> out;
-    const auto& kids = buf_[depth];
-    for (std::size_t i = 0; i < kids.size(); ++i) {
-      std::vector<int> s;
-      if (kids[i].obj >= 0) {
-        s.push_back(objs_[kids[i].obj].atom);
-      } else {
-        for (int q = 0; q < kids[i].count; ++q) s.push_back(objs_[pool_[depth][kids[i].first + q]].atom);
-      }
-      std::sort(s.begin(), s.end());
-      out.push_back({s, static_cast<int>(i)});
-    }
-    return out;
-  };
-  int depth = 0;
-  for (const auto& mv : prefix) {
-    if (!generate(depth, false)) return std::nullopt;
-    std::vector<int> want = mv;
-    std::sort(want.begin(), want.end());
-    int found = -1;
-    for (const auto& [s, i] : sets_of(depth))
-      if (s == want && found < 0) found = i;
-    if (found < 0) return std::nullopt;
-    apply(buf_[depth][found], depth);
-    ++depth;
-  }
-  if (!generate(depth, false)) return std::nullopt;
-  std::vector<std::vector<int>> out;
-  for (auto& [s, i] : sets_of(depth)) out.push_back(s);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+// What the search left unexplored (trunc_lb_ bounds it).
+std::string Engine::cut_reason() const {
+  std::string r;
+  if (st_.truncated_leaves > 0)
+    r = fmt::format("{} leaves were timed only up to the timing's budget", st_.truncated_leaves);
+  if (cut_orders_ > 0)
+    r += fmt::format("{}{} joint starts had more same-instant orders on one vehicle than the {} tried",
+                     r.empty() ? "" : ", and ", cut_orders_, kMaxOrders);
+  return r;
 }
 
 // Why no plan exists: the timing module's explanation of the first
@@ -503,9 +484,7 @@ SearchResult Engine::run() {
   if (!have_ && std::isfinite(trunc_lb_) && (!std::isfinite(prune_) || trunc_lb_ < prune_ - tol(prune_))) {
     res.status = Status::Unknown;
     res.lower_bound = trunc_lb_;
-    res.message = fmt::format("no plan found, but {} leaves were timed only up to the timing's budget, so "
-                              "infeasibility is not proven",
-                              st_.truncated_leaves);
+    res.message = fmt::format("no plan found, but {}, so infeasibility is not proven", cut_reason());
     return res;
   }
   if (o_.first_incumbent_only) {
@@ -527,8 +506,7 @@ SearchResult Engine::run() {
     // A leaf below the plan found was not timed to the end.
     res.status = Status::Feasible;
     res.lower_bound = trunc_lb_;
-    res.message = fmt::format("{} leaves were timed only up to the timing's budget: the optimum is not proven",
-                              st_.truncated_leaves);
+    res.message = fmt::format("{}: the optimum is not proven", cut_reason());
     return res;
   }
   if (ub_given && best_ > *o_.upper_bound + tol(*o_.upper_bound)) {

@@ -22,10 +22,11 @@ SearchResult tree_search(const Problem& p, const SearchOptions& o, const schedul
 
 namespace testing {
 std::optional<std::vector<std::vector<int>>> offered_moves(const Problem& p,
-                                                           const std::vector<std::vector<int>>& prefix) {
+                                                           const std::vector<std::vector<int>>& prefix,
+                                                           const SearchOptions& o) {
   if (p.mission == nullptr) return std::nullopt;
   schedule::Termination none;
-  Engine e(p, SearchOptions{}, none);
+  Engine e(p, o, none);
   return e.offered(prefix);
 }
 }  // namespace testing

@@ -32,7 +32,7 @@ std::string six_vehicles() {
 }  // namespace
 
 namespace {
-void check_offered_moves(mission::DotSemantics dot) {
+void check_offered_moves(mission::DotSemantics dot, const bnb::SearchOptions& o = {}) {
   {
     const auto r = *spaplan::testing::gen_random_spec(6);
     std::string spec = r.spec;
@@ -51,7 +51,7 @@ void check_offered_moves(mission::DotSemantics dot) {
       std::vector<std::vector<int>> want;
       for (const auto& mv : spec::moves(s)) want.push_back(mv.atoms);
       std::sort(want.begin(), want.end());
-      auto got = bnb::testing::offered_moves(f.problem, prefix);
+      auto got = bnb::testing::offered_moves(f.problem, prefix, o);
       RC_ASSERT(got.has_value());
       RC_ASSERT(*got == want);
       const auto& pick = want[*rc::gen::inRange<std::size_t>(0, want.size())];
@@ -60,7 +60,7 @@ void check_offered_moves(mission::DotSemantics dot) {
       s = std::move(*next);
       prefix.push_back(pick);
     }
-    auto end = bnb::testing::offered_moves(f.problem, prefix);
+    auto end = bnb::testing::offered_moves(f.problem, prefix, o);
     RC_ASSERT(end.has_value());
     RC_ASSERT(end->empty());
   }
@@ -75,6 +75,12 @@ TEST_CASE("the compiled enabling and joint moves equal spec::moves() along rando
   // assignments, a trace of the same term (issue 15): the same moves.
   rc::prop("offered moves == spec::moves, `.` as assignment order",
            [] { check_offered_moves(mission::DotSemantics::Assignment); });
+  // Every joint start branched one pick per level: the picks complete to
+  // exactly the same joint moves.
+  bnb::SearchOptions lazy;
+  lazy.joint_eager = 0;
+  rc::prop("offered moves == spec::moves, joint starts branched lazily",
+           [lazy] { check_offered_moves(mission::DotSemantics::Completion, lazy); });
 }
 
 TEST_CASE("tree search proves small optima") {

@@ -82,8 +82,9 @@ namespace {
 // condition, and nothing is claimed. Regression (issue 10, item 6): at this
 // size the tree search's set-up, the MILP's model and Cbc's root LP ran to
 // their end first (minutes), so this test took that long; it asserts the
-// statuses only. enumerate refuses instances this large outright, and the
-// tree search some synchronized starts of mixed and sync (issue 14).
+// statuses only. enumerate refuses instances this large outright, and only
+// enumerate (issue 14: the tree search refused the wide synchronized starts
+// of mixed and sync).
 void check_all_at_size(const schedule::Termination& stop, Status expected) {
   for (const std::string family : {"parallel", "chain", "sync", "mixed"}) {
     mission::Mission m(bench::generate({family, 16, 400, 1}));
@@ -108,12 +109,8 @@ void check_all_at_size(const schedule::Termination& stop, Status expected) {
         CHECK_THAT(r.message, Catch::Contains("too large"));
       } else if (name == "greedy") {
         CHECK((r.status == expected || r.status == Status::Feasible));
-      } else if (!r.ok()) {
-        // The tree search refuses a synchronized start of the large mixed
-        // and sync instances (issue 14); that is the only error allowed here.
-        CHECK((family == "mixed" || family == "sync"));
-        CHECK_THAT(r.message, Catch::Contains("joint choices"));
       } else {
+        CHECK(r.ok());
         CHECK(r.status == expected);
       }
       if (r.plan) {
@@ -137,6 +134,36 @@ TEST_CASE("every planner stops at size on a time limit of 0", "[reliability][lim
 TEST_CASE("every planner stops at size on a raised SIGINT flag", "[reliability][limits]") {
   std::atomic<bool> flag{true};
   check_all_at_size(schedule::Termination::flag(&flag), Status::Interrupted);
+}
+
+// No refusal by size (issue 14): greedy, alg1, bnb and exact each return a
+// verified plan on a generated 16-vehicle, 400-task instance of every
+// family (the wide synchronized starts of mixed and sync were refused for
+// their joint choices). greedy runs to its end; alg1 and bnb with a node
+// limit of 0 (the dive's plan: deterministic); exact, whose MILP stage
+// takes whatever time it is given, with a time limit far above the
+// set-up and the dive (about a second each on 16 x 400).
+TEST_CASE("greedy, alg1, bnb and exact plan every generated family at 16 x 400", "[reliability][limits][size]") {
+  for (const std::string family : {"parallel", "chain", "sync", "mixed"}) {
+    mission::Mission m(bench::generate({family, 16, 400, 1}));
+    const schedule::Problem p = schedule::bind(m, mission::CostKind::Cumulative, mission::DotSemantics::Completion);
+    for (const std::string name : {"greedy", "alg1", "bnb", "exact"}) {
+      auto planner = pipeline::make_planner(name);
+      REQUIRE(planner);
+      // The clock starts here, for this run only.
+      const schedule::Termination stop = name == "greedy"  ? schedule::Termination()
+                                         : name == "exact" ? schedule::Termination::time_limit(30)
+                                                           : schedule::Termination::node_limit(0);
+      schedule::SolveResult r;
+      REQUIRE_NOTHROW(r = planner->solve(p, {}, stop));
+      INFO(family << ", " << name << ": status " << schedule::to_string(r.status) << ", " << r.message);
+      CHECK(r.ok());
+      CHECK(r.status != Status::Infeasible);
+      REQUIRE(r.plan);
+      CHECK(r.plan->lower_bound <= r.plan->cost + 1e-6);
+      CHECK(schedule::verify(p, *r.plan).empty());
+    }
+  }
 }
 
 TEST_CASE("milp and exact stopped by a short limit report no infeasibility and a bound below the cost",

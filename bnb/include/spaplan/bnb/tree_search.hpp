@@ -44,6 +44,12 @@ struct SearchOptions {
   // docs/algorithms.md); only used on instances of at most 64 atoms.
   bool dominance = true;
   std::size_t dominance_bytes = std::size_t{96} << 20;
+  // The joint start of an `S` block with at most this many joint choices
+  // (initial sets times a vehicle/option per objective) is offered as that
+  // many whole moves, each bounded on its full placement; a wider one is
+  // branched one objective per level, in canonical order (docs/algorithms.md,
+  // "Joint starts after S"). Both are exact; 0 branches every block (tests).
+  std::size_t joint_eager = 4096;
 };
 
 struct SearchStats {
@@ -83,8 +89,10 @@ namespace testing {
 // move an atom set, played with its first feasible vehicle/option choice),
 // sorted; nullopt when a move of the prefix is not offered. For checking the
 // compiled enabling and joint-move logic against spec::moves().
+// `o` chooses how joint starts are branched (SearchOptions::joint_eager).
 std::optional<std::vector<std::vector<int>>> offered_moves(const schedule::Problem& p,
-                                                           const std::vector<std::vector<int>>& prefix);
+                                                           const std::vector<std::vector<int>>& prefix,
+                                                           const SearchOptions& o = {});
 }  // namespace testing
 
 }  // namespace spaplan::bnb
