@@ -315,13 +315,13 @@ class Engine {
   std::vector<double> astart_, prev_end_, cur_end_, vready_;
   std::vector<std::vector<int>> seq_;
   // A joint start in progress (picks held, not placed; engine_joint.cpp):
-  // its Sync node (-1: none), the held objectives jpick_[0, jcount_), and
+  // its Sync node (-1: none), the held objectives jpick_[jbase_, jcount_), and
   // by vehicle the picks held, those of positive duration, their least
   // arrival and their total duration; over the picks: the latest atom
   // bound, the latest arrival or atom bound, and per-vehicle sums for the
   // children's keys.
   int jsync_ = -1;
-  int jcount_ = 0;
+  int jbase_ = 0, jcount_ = 0;
   std::vector<int> jpick_, held_, jvn_, jvpos_;
   std::vector<double> jvt_, jvdur_;
   double jta_ = -kInf, jtmax_ = -kInf;

@@ -179,15 +179,15 @@ void Engine::gen_slot(int s, int depth, double floor, double sumc, double maxc) 
       const bool pos = ob.dur > 0;
       if (pos && jvpos_[v] > 0) {
         int x = -1;
-        for (int i = 0; i < jcount_ && x < 0; ++i)
+        for (int i = jbase_; i < jcount_ && x < 0; ++i)
           if (objs_[jpick_[i]].vehicle == v && objs_[jpick_[i]].dur > 0) x = jpick_[i];
-        combo_.assign(jpick_.begin(), jpick_.begin() + jcount_);
+        combo_.assign(jpick_.begin() + jbase_, jpick_.begin() + jcount_);
         combo_.push_back(j);
         note_conflict(s, combo_, x, j);
         continue;
       }
       if (last) {
-        combo_.assign(jpick_.begin(), jpick_.begin() + jcount_);
+        combo_.assign(jpick_.begin() + jbase_, jpick_.begin() + jcount_);
         combo_.push_back(j);
         add_joint(s, combo_, depth, floor, sumc, maxc);
         continue;
@@ -357,16 +357,19 @@ void Engine::hold(int s, int j) {
 }
 
 // The joint is complete (its objectives are placed next): back to no joint
-// in progress. held_ stays set on the atoms, which are placed.
+// in progress. held_ stays set on the atoms, which are placed; the next
+// joint's picks go after this one's in jpick_ (entries are written without
+// the trail, so none that a state above still reads is overwritten).
 void Engine::end_joint() {
-  for (int i = 0; i < jcount_; ++i) {
+  for (int i = jbase_; i < jcount_; ++i) {
     const int v = objs_[jpick_[i]].vehicle;
     if (jvn_[v] == 0) continue;
     set_i(jvn_[v], 0);
     set_i(jvpos_[v], 0);
     set_d(jvdur_[v], 0.0);
   }
-  set_i(jcount_, 0);
+  // jpick_ below jcount_ stays as it is: the states above still hold it.
+  set_i(jbase_, jcount_);
   set_i(jsync_, -1);
   set_i(jveh_, 0);
   set_d(jsumdur_, 0.0);
@@ -393,7 +396,7 @@ double Engine::node_bound() {
   if (single) {
     const Mark mk = mark();
     const bool reset = floor_reset_;
-    for (int i = 0; i < jcount_; ++i) place(jpick_[i], T);
+    for (int i = jbase_; i < jcount_; ++i) place(jpick_[i], T);
     lb = bound();
     undo(mk);
     floor_reset_ = reset;

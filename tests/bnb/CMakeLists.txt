@@ -1,3 +1,3 @@
 spaplan_add_test(test_bnb
   SOURCES test_tree_search.cpp test_oracle.cpp test_properties.cpp test_planners.cpp test_claims.cpp test_joint.cpp
-  LIBS spaplan::bnb rapidcheck_catch)
+  LIBS spaplan::bnb spaplan::bench rapidcheck_catch)

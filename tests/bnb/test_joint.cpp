@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -56,7 +57,8 @@ std::string block_operand(std::vector<std::string>& atoms) {
   }
 }
 
-// `X S (K1 || K2 || ...)` (sometimes `(X || Y) S ...`) on 2-4 vehicles;
+// `X S (K1 || K2 || ...)` (sometimes `(X || Y) S ...`, sometimes a second
+// block after another `S`) on 2-4 vehicles;
 // tasks on a coarse grid (shared places: zero travel) with a zero
 // duration one time in five.
 spaplan::testing::RandomSpec gen_wide_block() {
@@ -85,9 +87,21 @@ spaplan::testing::RandomSpec gen_wide_block() {
     head = "(" + head + " || " + atoms.back() + ")";
     atoms.pop_back();
   }
-  std::string block;
-  while (!atoms.empty()) block += (block.empty() ? "" : " || ") + block_operand(atoms);
-  r.spec = head + " S (" + block + ")";
+  // Half of the time two blocks, `X S (...) S (...)`: joint starts one
+  // after the other on one path (the second must not disturb the first's
+  // picks when the search backs up).
+  std::vector<std::string> second;
+  if (atoms.size() >= 4 && *rc::gen::arbitrary<bool>())
+    for (std::size_t k = atoms.size() / 2; k > 0; --k) {
+      second.push_back(atoms.back());
+      atoms.pop_back();
+    }
+  r.spec = head;
+  for (auto* part : {&atoms, &second}) {
+    std::string block;
+    while (!part->empty()) block += (block.empty() ? "" : " || ") + block_operand(*part);
+    if (!block.empty()) r.spec += " S (" + block + ")";
+  }
   return r;
 }
 
@@ -217,4 +231,44 @@ TEST_CASE("a block of 40 objectives at one instant on 8 vehicles is proven infea
     REQUIRE(r.plan);
     CHECK(schedule::verify(h.problem, *r.plan).empty());
   }
+}
+
+TEST_CASE("generated sync and mixed missions: the same optimum with every block branched lazily and listed whole",
+          "[bnb][joint]") {
+  // Larger than enumerate can check, with several joint starts on one path
+  // (`sync`: layers of up to V objectives, each synchronized): the lazy
+  // branching (joint_eager 0) against the whole-move listing (no limit),
+  // two separate code paths. Node-limited; where both finish they agree,
+  // and each one's bound stays below the other's plan.
+  int both = 0;
+  for (const std::string family : {"sync", "mixed"})
+    for (int V : {4, 5, 6})
+      for (std::uint64_t seed : {1, 2, 3})
+        for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+          auto f = spaplan::testing::instance_from_scenario(bench::generate({family, V, 10, seed}), cost);
+          bnb::SearchOptions lazy, whole;
+          lazy.joint_eager = 0;
+          whole.joint_eager = std::size_t{1} << 40;
+          const auto a = bnb::tree_search(f.problem, lazy, schedule::Termination::node_limit(400000));
+          const auto b = bnb::tree_search(f.problem, whole, schedule::Termination::node_limit(400000));
+          INFO(family << " " << V << " x 10 seed " << seed << " " << mission::to_string(cost) << ": "
+                      << schedule::to_string(a.status) << " / " << schedule::to_string(b.status));
+          REQUIRE(a.call == schedule::CallStatus::Ok);
+          REQUIRE(b.call == schedule::CallStatus::Ok);
+          REQUIRE(a.best);
+          REQUIRE(b.best);
+          for (const auto* r : {&a, &b}) {
+            const schedule::Timing t = schedule::earliest_timing(f.problem, *r->best);
+            REQUIRE(t.feasible);
+            CHECK(schedule::verify(f.problem, schedule::make_plan(f.problem, *r->best, t)).empty());
+            CHECK(t.cost == Approx(r->timing->cost));
+          }
+          CHECK(a.lower_bound <= b.timing->cost + 1e-6 * std::max(1.0, b.timing->cost));
+          CHECK(b.lower_bound <= a.timing->cost + 1e-6 * std::max(1.0, a.timing->cost));
+          if (a.status == schedule::Status::Optimal && b.status == schedule::Status::Optimal) {
+            CHECK(a.timing->cost == Approx(b.timing->cost).epsilon(1e-9));
+            ++both;
+          }
+        }
+  CHECK(both >= 24);  // most of the 36 finish both ways
 }

@@ -139,10 +139,11 @@ TEST_CASE("every planner stops at size on a raised SIGINT flag", "[reliability][
 // No refusal by size (issue 14): greedy, alg1, bnb and exact each return a
 // verified plan on a generated 16-vehicle, 400-task instance of every
 // family (the wide synchronized starts of mixed and sync were refused for
-// their joint choices). greedy runs to its end; alg1 and bnb with a node
-// limit of 0 (the dive's plan: deterministic); exact, whose MILP stage
-// takes whatever time it is given, with a time limit far above the
-// set-up and the dive (about a second each on 16 x 400).
+// their joint choices). greedy runs to its end; alg1, bnb and exact with a
+// node limit of 0 (the tree search's dive: deterministic), exact also with
+// a time limit, since its MILP stage takes whatever time it is given (a
+// third of it; the set-up and the dive take about half a second on 16 x
+// 400, a few seconds under ASan).
 TEST_CASE("greedy, alg1, bnb and exact plan every generated family at 16 x 400", "[reliability][limits][size]") {
   for (const std::string family : {"parallel", "chain", "sync", "mixed"}) {
     mission::Mission m(bench::generate({family, 16, 400, 1}));
@@ -151,9 +152,10 @@ TEST_CASE("greedy, alg1, bnb and exact plan every generated family at 16 x 400",
       auto planner = pipeline::make_planner(name);
       REQUIRE(planner);
       // The clock starts here, for this run only.
-      const schedule::Termination stop = name == "greedy"  ? schedule::Termination()
-                                         : name == "exact" ? schedule::Termination::time_limit(30)
-                                                           : schedule::Termination::node_limit(0);
+      const schedule::Termination stop =
+          name == "greedy" ? schedule::Termination()
+          : name == "exact" ? schedule::Termination::time_limit(8) | schedule::Termination::node_limit(0)
+                            : schedule::Termination::node_limit(0);
       schedule::SolveResult r;
       REQUIRE_NOTHROW(r = planner->solve(p, {}, stop));
       INFO(family << ", " << name << ": status " << schedule::to_string(r.status) << ", " << r.message);
