@@ -326,6 +326,7 @@ class Engine {
   std::vector<double> jvt_, jvdur_;
   double jta_ = -kInf, jtmax_ = -kInf;
   int jveh_ = 0;
+  std::vector<char> whole_;  // by block after an `S`: its joint moves are listed whole (gen_joint())
   double jsumdur_ = 0, jsumcomp_ = 0, jmaxdur_ = 0;
   double last_start_ = -kInf;
   bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`

@@ -180,7 +180,7 @@ bool Engine::generate(int depth, bool canonical) {
     }
   }
   for (int s : pending_) {
-    if (joint_count(nodes_[s].kids[active_[s]]) <= static_cast<double>(o_.joint_eager))
+    if (whole_[nodes_[s].kids[active_[s]]])
       gen_joint(s, depth, floor, sumc, maxc);
     else
       gen_slot(s, depth, floor, sumc, maxc);

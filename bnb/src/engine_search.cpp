@@ -342,6 +342,13 @@ bool Engine::setup(std::string& err) {
     active_[0] = 1;
     prev_end_[0] = release_;
   }
+  // How each block after an `S` starts (nothing inside a pending block is
+  // chosen yet, so its count of joint choices is fixed).
+  whole_.assign(N, 0);
+  for (std::size_t n = 0; n < N; ++n)
+    if (nodes_[n].op == Op::Sync)
+      for (std::size_t k = 1; k < nodes_[n].kids.size(); ++k)
+        whole_[nodes_[n].kids[k]] = joint_count(nodes_[n].kids[k]) <= static_cast<double>(o_.joint_eager);
   // Every level places or holds (a joint start's pick) at least one atom.
   const std::size_t depth_max = term_atoms_.size() + 2;
   buf_.resize(depth_max);
