@@ -326,7 +326,11 @@ class Engine {
   std::vector<double> jvt_, jvdur_;
   double jta_ = -kInf, jtmax_ = -kInf;
   int jveh_ = 0;
-  std::vector<char> whole_;  // by block after an `S`: its joint moves are listed whole (gen_joint())
+  // By block after an `S`: its number of joint choices (fixed: nothing in a
+  // pending block is chosen); listed whole (gen_joint()) up to joint_eager,
+  // joint_eager_dive in the greedy dive (diving_).
+  std::vector<double> choices_;
+  bool diving_ = false;
   double jsumdur_ = 0, jsumcomp_ = 0, jmaxdur_ = 0;
   double last_start_ = -kInf;
   bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`

@@ -180,7 +180,7 @@ bool Engine::generate(int depth, bool canonical) {
     }
   }
   for (int s : pending_) {
-    if (whole_[nodes_[s].kids[active_[s]]])
+    if (choices_[nodes_[s].kids[active_[s]]] <= static_cast<double>(diving_ ? o_.joint_eager_dive : o_.joint_eager))
       gen_joint(s, depth, floor, sumc, maxc);
     else
       gen_slot(s, depth, floor, sumc, maxc);

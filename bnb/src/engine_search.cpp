@@ -266,6 +266,7 @@ bool Engine::search() {
 // branch and bound.
 void Engine::greedy_descent() {
   const Mark root = mark();
+  diving_ = true;
   int depth = 0;
   while (true) {
     ++st_.nodes;
@@ -296,6 +297,7 @@ void Engine::greedy_descent() {
     ++depth;
     st_.max_depth = std::max(st_.max_depth, depth);
   }
+  diving_ = false;
   undo(root);
 }
 
@@ -344,11 +346,10 @@ bool Engine::setup(std::string& err) {
   }
   // How each block after an `S` starts (nothing inside a pending block is
   // chosen yet, so its count of joint choices is fixed).
-  whole_.assign(N, 0);
+  choices_.assign(N, 0.0);
   for (std::size_t n = 0; n < N; ++n)
     if (nodes_[n].op == Op::Sync)
-      for (std::size_t k = 1; k < nodes_[n].kids.size(); ++k)
-        whole_[nodes_[n].kids[k]] = joint_count(nodes_[n].kids[k]) <= static_cast<double>(o_.joint_eager);
+      for (std::size_t k = 1; k < nodes_[n].kids.size(); ++k) choices_[nodes_[n].kids[k]] = joint_count(nodes_[n].kids[k]);
   // Every level places or holds (a joint start's pick) at least one atom.
   const std::size_t depth_max = term_atoms_.size() + 2;
   buf_.resize(depth_max);

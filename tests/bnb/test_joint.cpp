@@ -120,6 +120,7 @@ void check_wide_block(mission::CostKind cost, mission::DotSemantics dot) {
   for (int variant = 0; variant < 3; ++variant) {
     bnb::SearchOptions o;
     o.joint_eager = variant == 1 ? bnb::SearchOptions{}.joint_eager : 0;
+    o.joint_eager_dive = variant == 1 ? bnb::SearchOptions{}.joint_eager_dive : 0;
     o.dominance = variant != 2;
     const auto b = bnb::tree_search(p, o, {});
     RC_LOG() << "variant " << variant << ": " << schedule::to_string(b.status) << " " << b.message << "\n";
@@ -139,7 +140,7 @@ void check_wide_block(mission::CostKind cost, mission::DotSemantics dot) {
   // The greedy dive branched lazily: a verified plan no better than the
   // optimum whenever one exists.
   bnb::SearchOptions g;
-  g.joint_eager = 0;
+  g.joint_eager = g.joint_eager_dive = 0;
   g.first_incumbent_only = true;
   const auto gr = bnb::tree_search(p, g, {});
   if (e.status == schedule::Status::Infeasible) {
@@ -247,8 +248,8 @@ TEST_CASE("generated sync and mixed missions: the same optimum with every block 
         for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
           auto f = spaplan::testing::instance_from_scenario(bench::generate({family, V, 10, seed}), cost);
           bnb::SearchOptions lazy, whole;
-          lazy.joint_eager = 0;
-          whole.joint_eager = std::size_t{1} << 40;
+          lazy.joint_eager = lazy.joint_eager_dive = 0;
+          whole.joint_eager = whole.joint_eager_dive = std::size_t{1} << 40;
           const auto a = bnb::tree_search(f.problem, lazy, schedule::Termination::node_limit(400000));
           const auto b = bnb::tree_search(f.problem, whole, schedule::Termination::node_limit(400000));
           INFO(family << " " << V << " x 10 seed " << seed << " " << mission::to_string(cost) << ": "

@@ -78,7 +78,7 @@ TEST_CASE("the compiled enabling and joint moves equal spec::moves() along rando
   // Every joint start branched one pick per level: the picks complete to
   // exactly the same joint moves.
   bnb::SearchOptions lazy;
-  lazy.joint_eager = 0;
+  lazy.joint_eager = lazy.joint_eager_dive = 0;
   rc::prop("offered moves == spec::moves, joint starts branched lazily",
            [lazy] { check_offered_moves(mission::DotSemantics::Completion, lazy); });
 }

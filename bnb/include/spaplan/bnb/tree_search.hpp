@@ -50,6 +50,9 @@ struct SearchOptions {
   // branched one objective per level, in canonical order (docs/algorithms.md,
   // "Joint starts after S"). Both are exact; 0 branches every block (tests).
   std::size_t joint_eager = 4096;
+  // The same for the greedy dive, which takes the cheapest whole joint move
+  // where it can list them (the search below would list them at every node).
+  std::size_t joint_eager_dive = 1'000'000;
 };
 
 struct SearchStats {
