@@ -89,6 +89,7 @@ add_subdirectory(formulation)
 # Always: the CLI's `bench` and `generate` use its library; its Google
 # Benchmark targets are inside, behind SPAPLAN_BUILD_BENCH.
 add_subdirectory(pipeline)
+add_subdirectory(api)
 add_subdirectory(bench)
 add_subdirectory(replan)
 add_subdirectory(service)

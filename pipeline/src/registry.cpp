@@ -7,6 +7,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
+#include <stdexcept>
 
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/formulation/planners.hpp"
@@ -25,16 +27,36 @@ std::unique_ptr<schedule::Planner> make() {
 const Make kPlanners[] = {make<schedule::EnumeratePlanner>, make<bnb::GreedyPlanner>,        make<bnb::BnbPlanner>,
                           make<bnb::Alg1Planner>,          make<formulation::MilpPlanner>, make<formulation::ExactPlanner>,
                           make<lns::LnsPlanner>};
-}  // namespace
 
-const std::vector<schedule::PlannerSpecs>& planner_specs() {
-  static const std::vector<schedule::PlannerSpecs> kSpecs = [] {
-    std::vector<schedule::PlannerSpecs> out;
-    for (Make m : kPlanners) out.push_back(m()->specs());
+// The built-in planners, then those registered (register_planner), each
+// with its specs read once.
+struct Registry {
+  std::vector<schedule::PlannerSpecs> specs;
+  std::vector<PlannerFactory> make;
+};
+Registry& registry() {
+  static Registry r = [] {
+    Registry out;
+    for (Make m : kPlanners) {
+      out.specs.push_back(m()->specs());
+      out.make.emplace_back(m);
+    }
     return out;
   }();
-  return kSpecs;
+  return r;
 }
+
+bool valid_name(const std::string& n) {
+  if (n.empty()) return false;
+  for (char c : n)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_' ||
+          c == '-'))
+      return false;
+  return true;
+}
+}  // namespace
+
+const std::vector<schedule::PlannerSpecs>& planner_specs() { return registry().specs; }
 
 const schedule::PlannerSpecs* find_planner(const std::string& method) {
   for (const auto& s : planner_specs())
@@ -43,10 +65,34 @@ const schedule::PlannerSpecs* find_planner(const std::string& method) {
 }
 
 std::unique_ptr<schedule::Planner> make_planner(const std::string& method) {
-  const auto& specs = planner_specs();
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    if (specs[i].name == method) return kPlanners[i]();
+  const Registry& r = registry();
+  for (std::size_t i = 0; i < r.specs.size(); ++i)
+    if (r.specs[i].name == method) return r.make[i]();
   return nullptr;
+}
+
+void register_planner(PlannerFactory factory) {
+  if (!factory) throw std::invalid_argument("register_planner: no factory");
+  std::unique_ptr<schedule::Planner> probe = factory();
+  if (!probe) throw std::invalid_argument("register_planner: the factory returned no planner");
+  schedule::PlannerSpecs specs = probe->specs();
+  if (!valid_name(specs.name))
+    throw std::invalid_argument(fmt::format(
+        "register_planner: method name \"{}\" (expected lower-case letters, digits, '_' and '-')", specs.name));
+  if (find_planner(specs.name))
+    throw std::invalid_argument(fmt::format("register_planner: method \"{}\" is already registered", specs.name));
+  // An option that two planners declare must mean the same to both: the
+  // CLI has one flag for it.
+  for (const auto& o : specs.options)
+    for (const auto& other : planner_specs())
+      for (const auto& q : other.options)
+        if (q.name == o.name && (q.type != o.type || q.flag != o.flag))
+          throw std::invalid_argument(fmt::format("register_planner: option \"{}\" of \"{}\" is declared by \"{}\" "
+                                                  "with another type or flag",
+                                                  o.name, specs.name, other.name));
+  Registry& r = registry();
+  r.specs.push_back(std::move(specs));
+  r.make.push_back(std::move(factory));
 }
 
 std::vector<std::string> planner_names() {

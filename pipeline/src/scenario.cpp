@@ -8,14 +8,18 @@
 namespace spaplan::pipeline {
 
 mission::Scenario load_scenario(const std::string& path, std::string* spec_origin, const UxasChoice& uxas,
-                                std::optional<long long>* node_limit) {
+                                std::optional<long long>* node_limit, std::vector<std::string>* warnings) {
   std::error_code ec;
   if (!std::filesystem::is_directory(path, ec)) return mission::read_scenario_file(path);
   interop::ImportOptions o;
   o.uxas_cfg = uxas.cfg;
   o.request = uxas.request;
   interop::ImportResult r = interop::import_uxas(path, o);
-  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : r.warnings)
+    if (warnings)
+      warnings->push_back(w);
+    else
+      std::cerr << "warning: " << w << "\n";
   if (spec_origin && !r.request_file.empty()) *spec_origin = r.request_file + ": TaskRelationships";
   if (node_limit) *node_limit = r.node_limit;
   return std::move(r.scenario);

@@ -3,6 +3,7 @@
 // (docs/architecture.md, "Adding a planner").
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,15 @@ const std::vector<schedule::PlannerSpecs>& planner_specs();
 const schedule::PlannerSpecs* find_planner(const std::string& method);
 std::unique_ptr<schedule::Planner> make_planner(const std::string& method);
 std::vector<std::string> planner_names();
+
+// Adds a planner after the built-in ones (docs/api.md, "Your own planner"):
+// it then has a --method name, bench runs it, and its plans are verified
+// like every other. Its specs are read once, from a planner the factory
+// makes now. Throws std::invalid_argument for a name that is not
+// [a-z0-9_-]+ or already taken, or an option another planner declares with
+// another type or flag. Register before solving (not thread-safe).
+using PlannerFactory = std::function<std::unique_ptr<schedule::Planner>()>;
+void register_planner(PlannerFactory factory);
 // The methods whose specs say they refine.
 std::vector<std::string> refining_methods();
 

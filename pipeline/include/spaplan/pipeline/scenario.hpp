@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "spaplan/mission/scenario.hpp"
 #include "spaplan/schedule/timing.hpp"
@@ -18,13 +19,15 @@ struct UxasChoice {
 };
 
 // Reads a scenario: a JSON file, or a folder of UxAS messages (imported
-// with the default options; import warnings go to stderr, one line each).
+// with the default options; import warnings go to stderr, one line each,
+// or to *warnings when given).
 // For a folder, *spec_origin is set to where its spec came from
 // ("FILE: TaskRelationships"), to relocate spec errors there, and
 // *node_limit receives the cfg's NumberNodesMaximum when there is one.
 // Throws mission::InputError.
 mission::Scenario load_scenario(const std::string& path, std::string* spec_origin = nullptr, const UxasChoice& uxas = {},
-                                std::optional<long long>* node_limit = nullptr);
+                                std::optional<long long>* node_limit = nullptr,
+                                std::vector<std::string>* warnings = nullptr);
 
 // `--travel euclid|visibility|dubins` over the scenario's model ("" keeps it).
 void set_travel(mission::Scenario& s, const std::string& travel);

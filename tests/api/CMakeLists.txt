@@ -1,0 +1,1 @@
+spaplan_add_test(test_api SOURCES test_api.cpp LIBS spaplan::spaplan)
