@@ -67,13 +67,15 @@ endif()
 
 # spaplan_add_library(NAME SOURCES...): the library of folder NAME/, target
 # spaplan_NAME (alias spaplan::NAME), public headers in NAME/include,
-# compiled with our warnings. Its dependencies are the folder's own lines.
+# compiled with our warnings (in this build only: the installed package,
+# cmake/install.cmake, exports it as spaplan::NAME without them). Its
+# dependencies are the folder's own lines.
 function(spaplan_add_library name)
   add_library(spaplan_${name} ${ARGN})
   add_library(spaplan::${name} ALIAS spaplan_${name})
   target_include_directories(spaplan_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                     $<INSTALL_INTERFACE:include>)
-  target_link_libraries(spaplan_${name} PRIVATE spaplan_warnings)
+  target_link_libraries(spaplan_${name} PRIVATE $<BUILD_INTERFACE:spaplan_warnings>)
 endfunction()
 
 add_subdirectory(spec)
@@ -94,6 +96,10 @@ add_subdirectory(bench)
 add_subdirectory(replan)
 add_subdirectory(service)
 add_subdirectory(app)
+
+# `cmake --install`: headers, libraries, the executable and the CMake
+# package (find_package(spaplan), docs/api.md).
+include(cmake/install.cmake)
 
 if(SPAPLAN_FUZZ)
   add_subdirectory(fuzz)

@@ -18,12 +18,19 @@ target_link_libraries(spaplan_mission PRIVATE Boost::headers)
 # its OMPL_LIBRARIES names Boost libraries Debian does not ship as -dev, so
 # link just libompl.
 find_package(ompl CONFIG QUIET)
-if(ompl_FOUND OR OMPL_FOUND)
+if(NOT TARGET ompl::ompl AND (ompl_FOUND OR OMPL_FOUND))
   find_library(SPAPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIR} ${OMPL_LIBRARY_DIRS})
+  if(SPAPLAN_OMPL_LIBRARY)
+    # A target (the name OMPL 1.6's own config exports), so that the
+    # installed package names it and its config finds it again
+    # (cmake/spaplanConfig.cmake.in) instead of a path of this machine.
+    add_library(ompl::ompl UNKNOWN IMPORTED)
+    set_target_properties(ompl::ompl PROPERTIES IMPORTED_LOCATION "${SPAPLAN_OMPL_LIBRARY}"
+                                                INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}")
+  endif()
 endif()
-if(SPAPLAN_OMPL_LIBRARY)
-  target_include_directories(spaplan_mission SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(spaplan_mission PRIVATE ${SPAPLAN_OMPL_LIBRARY})
+if(TARGET ompl::ompl)
+  target_link_libraries(spaplan_mission PRIVATE ompl::ompl)
   target_compile_definitions(spaplan_mission PUBLIC SPAPLAN_HAVE_OMPL)
 else()
   message(WARNING "OMPL not found (Debian: libompl-dev): the dubins travel model is disabled")

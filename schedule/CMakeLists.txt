@@ -20,7 +20,7 @@ add_library(spaplan_schedule_objects OBJECT
   src/enumerate.cpp
 )
 target_include_directories(spaplan_schedule_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(spaplan_schedule_objects PUBLIC spaplan::spec spaplan::mission nlohmann_json::nlohmann_json PRIVATE spaplan_warnings fmt::fmt)
+target_link_libraries(spaplan_schedule_objects PUBLIC spaplan::spec spaplan::mission nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:spaplan_warnings> fmt::fmt)
 
 # spaplan_schedule_with_structure(NAME [MUTANT n]): the schedule library
 # with the structure module built as given (MUTANT 0, the default, is the
@@ -32,7 +32,7 @@ function(spaplan_schedule_with_structure name)
     target_compile_definitions(${name} PRIVATE SPAPLAN_STRUCTURE_MUTANT=${S_MUTANT})
   endif()
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include> $<INSTALL_INTERFACE:include>)
-  target_link_libraries(${name} PUBLIC spaplan::spec spaplan::mission nlohmann_json::nlohmann_json PRIVATE spaplan_warnings fmt::fmt)
+  target_link_libraries(${name} PUBLIC spaplan::spec spaplan::mission nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:spaplan_warnings> fmt::fmt)
 endfunction()
 
 spaplan_schedule_with_structure(spaplan_schedule)
