@@ -16,11 +16,14 @@ set(SPAPLAN_INSTALLED_LIBRARIES spec mission schedule bnb lns interop render fli
                                 bench replan service api)
 foreach(lib IN LISTS SPAPLAN_INSTALLED_LIBRARIES)
   set_target_properties(spaplan_${lib} PROPERTIES EXPORT_NAME ${lib})
+  # The headers are C++20: a consumer compiles them as such.
+  target_compile_features(spaplan_${lib} INTERFACE cxx_std_20)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 # What a consumer links: spaplan::spaplan (api/) and spaplan::cli (app/).
 set_target_properties(spaplan_api PROPERTIES EXPORT_NAME spaplan)
 set_target_properties(spaplan_app_lib PROPERTIES EXPORT_NAME cli OUTPUT_NAME spaplan_cli)
+target_compile_features(spaplan_app_lib INTERFACE cxx_std_20)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/app/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 list(TRANSFORM SPAPLAN_INSTALLED_LIBRARIES PREPEND spaplan_ OUTPUT_VARIABLE spaplan_installed_targets)

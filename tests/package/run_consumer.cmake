@@ -59,9 +59,9 @@ expect("my_spaplan solve --method mine" "${out}" "method mine +objective [a-z]+ 
 run("my_spaplan solve --method mine --mine-order listed" ${my} solve --method mine --mine-order listed --json ${SCENARIO})
 expect("my_spaplan solve --mine-order listed" "${out}" "\"method\": \"mine\"")
 run("my_spaplan solve --help" ${my} solve --help)
-expect("my_spaplan solve --help" "${out}" "--mine-order" "mine")
+expect("my_spaplan solve --help" "${out}" "--method TEXT:{[a-z0-9,_-]*,mine,broken}" "--mine-order TEXT:{nearest,listed}")
 run("my_spaplan options" ${my} options)
-expect("my_spaplan options" "${out}" "mine" "mine_order")
+expect("my_spaplan options" "${out}" "\nmine +nearest neighbour" "\nmine_order +--mine-order +choice")
 run("my_spaplan bench" ${my} bench --methods mine,greedy --family parallel --vehicles 2 --tasks 4 --seeds 1)
 # Per method: runs, plans, proven optimal, errors (a plan failing the
 # verifier would be an error row).

@@ -9,9 +9,7 @@ find_package(spaplan REQUIRED)
 # Load a scenario, solve it with `exact`, verify, print cost, bound and gap.
 add_executable(solve_exact solve_exact.cpp)
 target_link_libraries(solve_exact PRIVATE spaplan::spaplan)
-target_compile_features(solve_exact PRIVATE cxx_std_20)
 
 # The spaplan command line with a planner of its own (`--method mine`).
 add_executable(my_spaplan my_spaplan.cpp)
 target_link_libraries(my_spaplan PRIVATE spaplan::spaplan spaplan::cli)
-target_compile_features(my_spaplan PRIVATE cxx_std_20)
