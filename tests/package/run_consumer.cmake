@@ -29,10 +29,14 @@ foreach(f lib/cmake/spaplan/spaplanConfig.cmake lib/cmake/spaplan/spaplanConfigV
     message(FATAL_ERROR "cmake --install put no ${f} under ${PREFIX}")
   endif()
 endforeach()
-# Solver headers stay in solvers/: no installed header names one.
-file(GLOB_RECURSE headers ${PREFIX}/include/*.hpp)
-foreach(h IN LISTS headers)
-  file(STRINGS ${h} leak REGEX "#include *[<\"](coin/|Cbc|Clp|Coin|Osi|Ipopt|IpIpopt|IpTNLP|nlopt)")
+# Solver headers stay in solvers/: no installed header names one. The
+# headers installed are those the install just listed in its manifest.
+file(STRINGS ${BUILD_DIR}/install_manifest.txt installed)
+foreach(h IN LISTS installed)
+  if(NOT h MATCHES "\\.hpp$")
+    continue()
+  endif()
+  file(STRINGS ${h} leak REGEX "#include *[<\"](coin/|coin-or/|Cbc|Clp|Coin|Osi|Ipopt|IpIpopt|IpTNLP|nlopt)")
   if(leak)
     message(FATAL_ERROR "${h} includes a solver header: ${leak}")
   endif()
