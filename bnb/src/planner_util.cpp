@@ -30,23 +30,7 @@ schedule::SolveResult make_result(const schedule::Problem& p, const schedule::So
   res.message = message;
   res.lower_bound = lower_bound;
   if (!a) return res;
-  schedule::Timing t = schedule::earliest_timing(p, *a);
-  if (!t.feasible) {
-    // The search only builds schedules that satisfy the semantics; reaching
-    // this is a bug, reported rather than printed as a plan.
-    return schedule::SolveResult::failure(method + ": internal error: the plan found has no timing: " + t.reason);
-  }
-  // A re-timing that hit the timing's budget may be later than the search's
-  // own: the plan stands, a proof of its optimality does not.
-  if (t.truncated && status == schedule::Status::Optimal) status = schedule::Status::Feasible;
-  schedule::Plan plan = schedule::make_plan(p, *a, t);
-  plan.method = method;
-  plan.stats = stats;
-  // The cost is recomputed from the schedule; a proven bound never exceeds it
-  // (and equals it when optimal).
-  const bool optimal = status == schedule::Status::Optimal;
-  schedule::finish_plan(p, plan, status, optimal ? plan.cost : lower_bound, o.loiter);
-  return schedule::result_of(std::move(plan), message);
+  return schedule::result_of_assignment(p, *a, method, status, lower_bound, stats, o.loiter, message);
 }
 
 std::vector<schedule::StatSpec> search_stat_specs() {

@@ -46,19 +46,14 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   // The plan meets a proven bound: that is a proof, whatever stopped what.
   if (r.met_bound) status = schedule::Status::Optimal;
 
-  const schedule::Timing t = schedule::earliest_timing(p, r.best);
-  if (!t.feasible) return schedule::SolveResult::failure("lns: internal error: the plan found has no timing: " + t.reason);
-  schedule::Plan plan = schedule::make_plan(p, r.best, t);
-  plan.method = "lns";
-  plan.stats = {{"iterations", r.stats.iterations}, {"improved", r.stats.improved},
-                {"accepted", r.stats.accepted},     {"untimed", r.stats.untimed},
-                {"start_cost", r.stats.start_cost}, {"seconds_to_best", r.stats.seconds_to_best},
-                {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound},
-                {"met_bound", r.met_bound}};
+  const nlohmann::json stats = {{"iterations", r.stats.iterations}, {"improved", r.stats.improved},
+                                {"accepted", r.stats.accepted},     {"untimed", r.stats.untimed},
+                                {"start_cost", r.stats.start_cost}, {"seconds_to_best", r.stats.seconds_to_best},
+                                {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound},
+                                {"met_bound", r.met_bound}};
   // The dive's bound is the tree search's root bound: proven, whatever the
   // improvement does; `optimal` only where the plan meets it.
-  schedule::finish_plan(p, plan, status, start.lower_bound, o.loiter);
-  return schedule::result_of(std::move(plan));
+  return schedule::result_of_assignment(p, r.best, "lns", status, start.lower_bound, stats, o.loiter);
 }
 
 schedule::PlannerSpecs LnsPlanner::specs() const {

@@ -116,29 +116,32 @@ Legs::Legs(const schedule::Problem& p) : p_(p) {
   for (const auto& a : p.atoms) {
     first_.push_back(ids_);
     std::vector<Choice> cs;
+    std::vector<int> at(static_cast<std::size_t>(m.vehicle_count()), -1);
     for (int v : a.vehicles) {
       const auto& opts = m.options(a.task, v);
+      at[static_cast<std::size_t>(v)] = static_cast<int>(cs.size());
       for (std::size_t o = 0; o < opts.size(); ++o)
         cs.push_back({v, static_cast<int>(o), opts[o].entry, opts[o].exit, opts[o].duration});
     }
     ids_ += static_cast<int>(cs.size());
     choices_.push_back(std::move(cs));
+    at_.push_back(std::move(at));
   }
 }
 
+int Legs::index(int atom, int vehicle, int option) const {
+  const int i = at_[static_cast<std::size_t>(atom)][static_cast<std::size_t>(vehicle)];
+  // Out of range only for a step that is not of the problem (never, for a plan of it).
+  const int n = static_cast<int>(choices_[static_cast<std::size_t>(atom)].size());
+  return i >= 0 && i + option < n ? i + option : 0;
+}
+
 const Choice& Legs::choice(int atom, int vehicle, int option) const {
-  for (const Choice& c : choices_[static_cast<std::size_t>(atom)])
-    if (c.vehicle == vehicle && c.option == option) return c;
-  return choices_[static_cast<std::size_t>(atom)].front();  // unreachable for a plan of the problem
+  return choices_[static_cast<std::size_t>(atom)][static_cast<std::size_t>(index(atom, vehicle, option))];
 }
 
 double Legs::time(int v, int a, int oa, int b, int ob) {
-  auto id = [&](int atom, int option, int vehicle) {
-    const auto& cs = choices_[static_cast<std::size_t>(atom)];
-    for (std::size_t i = 0; i < cs.size(); ++i)
-      if (cs[i].vehicle == vehicle && cs[i].option == option) return first_[static_cast<std::size_t>(atom)] + static_cast<int>(i);
-    return first_[static_cast<std::size_t>(atom)];
-  };
+  auto id = [&](int atom, int option, int vehicle) { return first_[static_cast<std::size_t>(atom)] + index(atom, vehicle, option); };
   const auto n = static_cast<std::uint64_t>(ids_ + 1);
   const std::uint64_t from = a < 0 ? 0 : static_cast<std::uint64_t>(id(a, oa, v)) + 1;
   const std::uint64_t key = (static_cast<std::uint64_t>(v) * n + from) * n + static_cast<std::uint64_t>(id(b, ob, v));

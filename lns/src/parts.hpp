@@ -99,6 +99,10 @@ class Legs {
   const schedule::Problem& p_;
   std::vector<std::vector<Choice>> choices_;
   std::vector<int> first_;  // per atom, its first choice's global id
+  // per atom and vehicle, the index in choices_ of its option 0 (-1: none);
+  // a choice is then found without a scan.
+  std::vector<std::vector<int>> at_;
+  int index(int atom, int vehicle, int option) const;
   int ids_ = 0;
   std::unordered_map<std::uint64_t, double> memo_;
 };

@@ -75,12 +75,15 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   detail::Solution cur;
   cur.seq = start.sequences;
   cur.selected.assign(static_cast<std::size_t>(p.atom_count()), 0);
-  int placed = 0;
   for (const auto& q : cur.seq)
-    for (const auto& st : q) {
-      cur.selected[static_cast<std::size_t>(st.atom)] = 1;
-      ++placed;
-    }
+    for (const auto& st : q) cur.selected[static_cast<std::size_t>(st.atom)] = 1;
+  // How many atoms the current plan flies: a `+` switched changes it.
+  auto placed_in = [](const detail::Solution& s) {
+    int n = 0;
+    for (const auto& q : s.seq) n += static_cast<int>(q.size());
+    return n;
+  };
+  int placed = placed_in(cur);
   cur.cost = t0.cost;
   cur.start = t0.start;
   detail::Solution best = cur;
@@ -146,6 +149,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         }
         if (score > 0) {
           cur = std::move(cand);
+          placed = placed_in(cur);
           rank_fresh = false;
           ++res.stats.accepted;
           wt.score[static_cast<std::size_t>(op)] += score;

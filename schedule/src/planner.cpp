@@ -98,4 +98,20 @@ SolveResult result_of(Plan plan, std::string message) {
   return r;
 }
 
+SolveResult result_of_assignment(const Problem& p, const Assignment& a, const std::string& method, Status status,
+                                 double lower_bound, nlohmann::json stats, LoiterPattern loiter, std::string message) {
+  const Timing t = earliest_timing(p, a);
+  // The searches only build schedules that satisfy the semantics; reaching
+  // this is a bug, reported rather than printed as a plan.
+  if (!t.feasible) return SolveResult::failure(method + ": internal error: the plan found has no timing: " + t.reason);
+  // A re-timing that hit the timing's budget may be later than the search's
+  // own: the plan stands, a proof of its optimality does not.
+  if (t.truncated && status == Status::Optimal) status = Status::Feasible;
+  Plan plan = make_plan(p, a, t);
+  plan.method = method;
+  plan.stats = std::move(stats);
+  finish_plan(p, plan, status, status == Status::Optimal ? plan.cost : lower_bound, loiter);
+  return result_of(std::move(plan), std::move(message));
+}
+
 }  // namespace spaplan::schedule

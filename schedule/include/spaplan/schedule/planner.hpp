@@ -120,5 +120,14 @@ class Planner {
 // waypoints, and the result carrying both.
 void finish_plan(const Problem& p, Plan& plan, Status status, double lower_bound, LoiterPattern loiter);
 SolveResult result_of(Plan plan, std::string message = {});
+// The result for the assignment a planner found: timed by earliest_timing
+// over the whole problem (exactly what `verify` recomputes), with method,
+// stats, status and bound (the bound is the cost when optimal), finished
+// by finish_plan. A timing that hit its budget keeps the plan but not an
+// `optimal`; an assignment without a timing is an internal error (a failed
+// call, never a printed plan).
+SolveResult result_of_assignment(const Problem& p, const Assignment& a, const std::string& method, Status status,
+                                 double lower_bound, nlohmann::json stats, LoiterPattern loiter,
+                                 std::string message = {});
 
 }  // namespace spaplan::schedule
