@@ -7,6 +7,7 @@ add_library(spaplan_app_lib STATIC
   cmd_verify.cpp
   cmd_import.cpp
   cmd_bench.cpp
+  cmd_gap.cpp
   cmd_generate.cpp
   cmd_replan.cpp
   cmd_amase.cpp

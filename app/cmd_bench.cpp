@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "common.hpp"
+#include "spaplan/bench/external.hpp"
 #include "spaplan/bench/runner.hpp"
 
 namespace spaplan::app {
@@ -23,6 +24,7 @@ struct BenchArgs {
   std::string objective;
   std::string csv, md, shard;
   std::vector<std::string> from_csv;
+  std::vector<std::string> externals;  // --external [NAME=]CMD
   bool no_header = false;
   bool in_process = false;
   bool deterministic = false;
@@ -72,6 +74,11 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
     if (!pipeline::find_planner(m))
       throw mission::InputError("--methods",
                                 fmt::format("unknown method \"{}\" (known: {})", m, fmt::join(known, ", ")));
+  try {
+    o.externals = bench::parse_externals(a.externals, o.methods);
+  } catch (const std::invalid_argument& e) {
+    throw mission::InputError("--external", e.what());
+  }
   o.make = [](const std::string& m) { return make_planner(m); };
   o.time_limit = a.time_limit;
   o.isolate = !a.in_process;
@@ -129,17 +136,24 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
     for (auto& r : sum.rows) r.seconds = 0;
 
   if (!a.csv.empty()) write_output(a.csv, bench::write_csv(sum.rows, !a.no_header));
-  if (!a.md.empty() || a.csv.empty()) write_output(a.md.empty() ? "-" : a.md, bench::write_markdown(sum.rows, o.methods));
+  std::vector<std::string> columns = o.methods;
+  for (const auto& e : o.externals) columns.push_back(e.name);
+  if (!a.md.empty() || a.csv.empty()) write_output(a.md.empty() ? "-" : a.md, bench::write_markdown(sum.rows, columns));
   std::size_t errors = 0;
   for (const auto& r : sum.rows) errors += r.status == "error";
   std::cerr << fmt::format(
-      "bench: {} instances, {} runs, {} error rows, {} verification failures, {} bound conflicts, {} crashes{}\n",
-      sum.rows.size() / std::max<std::size_t>(1, o.methods.size()), sum.rows.size(), errors, sum.verify_failures,
-      sum.bound_conflicts, sum.crashes, sum.interrupted ? " (interrupted)" : "");
+      "bench: {} instances, {} runs, {} error rows, {} verification failures, {} bound conflicts, {} crashes{}{}\n",
+      sum.rows.size() / std::max<std::size_t>(1, columns.size()), sum.rows.size(), errors, sum.verify_failures,
+      sum.bound_conflicts, sum.crashes,
+      o.externals.empty() ? "" : fmt::format(", {} invalid external plans", sum.outside_invalid),
+      sum.interrupted ? " (interrupted)" : "");
   // Any of these is a bug in a method: exit 4 (internal error), after the
   // tables are written.
   if (sum.verify_failures || sum.bound_conflicts || sum.crashes) return kInternal;
-  return sum.interrupted ? kInterrupted : kOk;
+  if (sum.interrupted) return kInterrupted;
+  // An invalid plan from an external program is its bug, not ours: exit 1
+  // as `verify` and `gap` do.
+  return sum.outside_invalid ? kVerifyFailed : kOk;
 }
 
 }  // namespace
@@ -171,6 +185,9 @@ void add_bench_command(CLI::App& app, Runner& run) {
   cmd->add_option("--grace", a->grace, "Kill a solve still running this many seconds after its time limit")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--external", a->externals,
+                  "Also run this program on every instance: [NAME=]'CMD {scenario} {plan}' through /bin/sh "
+                  "({time_limit} too); its plan is verified and scored (repeatable; docs/results.md)");
   cmd->add_option("--from-csv", a->from_csv, "Render the markdown from these CSV files (concatenated shards); run nothing");
   cmd->callback([&run, a, fam, veh, tsk, sds] {
     const bool grid_given = fam->count() + veh->count() + tsk->count() + sds->count() > 0;

@@ -104,6 +104,7 @@ void add_solve_command(CLI::App& app, Runner& run);
 void add_verify_command(CLI::App& app, Runner& run);
 void add_import_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
+void add_gap_command(CLI::App& app, Runner& run);
 void add_generate_command(CLI::App& app, Runner& run);
 void add_replan_command(CLI::App& app, Runner& run);
 void add_amase_commands(CLI::App& app, Runner& run);

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   app::add_replan_command(app, run);
   app::add_import_command(app, run);
   app::add_bench_command(app, run);
+  app::add_gap_command(app, run);
   app::add_generate_command(app, run);
   app::add_amase_commands(app, run);
   app::add_serve_command(app, run);

@@ -5,6 +5,8 @@ spaplan_add_library(bench
   src/generator.cpp
   src/runner.cpp
   src/report.cpp
+  src/external.cpp
+  src/gap.cpp
 )
 target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE spaplan::pipeline fmt::fmt)
 

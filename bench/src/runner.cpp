@@ -1,4 +1,5 @@
 #include "spaplan/bench/runner.hpp"
+#include "spaplan/bench/external.hpp"
 
 #include <fmt/format.h>
 
@@ -319,21 +320,31 @@ std::vector<Row> run_instance(const Instance& inst, const BenchOptions& o, Bench
   }
 
   std::vector<Row> rows;
-  for (std::size_t k = 0; k < o.methods.size(); ++k) {
+  const std::size_t runs_here = o.methods.size() + o.externals.size();
+  for (std::size_t k = 0; k < runs_here; ++k) {
     if (o.stop && o.stop->load()) {
       sum.interrupted = true;
       return {};
     }
-    if (o.progress) o.progress(run0 + k + 1, runs, inst.name, o.methods[k]);
+    const bool outside = k >= o.methods.size();
     Row r = base;
-    r.method = o.methods[k];
+    r.method = outside ? o.externals[k - o.methods.size()].name : o.methods[k];
+    if (o.progress) o.progress(run0 + k + 1, runs, inst.name, r.method);
     if (!bind_error.empty()) {
       r.status = "error";
       r.message = bind_error;
       rows.push_back(std::move(r));
       continue;
     }
-    Outcome out = o.isolate ? solve_isolated(problem, r, o) : solve_here(problem, r, o);
+    Outcome out;
+    if (outside) {
+      OutsideResult ext = run_external(o.externals[k - o.methods.size()], inst.scenario, problem, r, o);
+      out.row = std::move(ext.row);
+      out.report = std::move(ext.report);
+      sum.outside_invalid += !ext.violations.empty();
+    } else {
+      out = o.isolate ? solve_isolated(problem, r, o) : solve_here(problem, r, o);
+    }
     if (o.stop && o.stop->load()) {
       // Interrupted mid-instance: drop the instance rather than write a
       // partial one whose gaps would differ from a complete run.
@@ -345,16 +356,28 @@ std::vector<Row> run_instance(const Instance& inst, const BenchOptions& o, Bench
     if (!out.report.empty() && o.report) o.report(out.report);
     rows.push_back(std::move(out.row));
   }
+  finish_instance(rows, o.methods.size(), inst.name, o, sum);
+  return rows;
+}
 
-  // Gaps to the best proven bound of the instance, and the cross-checks a
-  // correct set of methods never trips.
+void finish_instance(std::vector<Row>& rows, std::size_t first_outside, const std::string& instance,
+                     const BenchOptions& o, BenchSummary& sum) {
+  // Outside rows never carry a bound (score_plan drops their claims), so
+  // the best bound is the methods' alone.
   const double lb = best_bound(rows);
   const Row* cheapest = nullptr;
   const Row* tightest = nullptr;
-  for (auto& r : rows) {
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    Row& r = rows[k];
     if (r.cost) {
       r.gap = gap_to(*r.cost, lb);
       if (!cheapest || *r.cost < *cheapest->cost) cheapest = &r;
+      if (k >= first_outside && *r.cost <= lb + 1e-6 * std::max(1.0, std::abs(*r.cost))) {
+        r.status = schedule::to_string(schedule::Status::Optimal);
+        r.gap = 0.0;
+        r.message = fmt::format("optimal: the verified cost meets the proven bound {:.6g}{}{}", lb,
+                                r.message.empty() ? "" : "; ", r.message);
+      }
     }
     if (r.status != "error" && r.lower_bound && (!tightest || *r.lower_bound > *tightest->lower_bound)) tightest = &r;
   }
@@ -362,24 +385,24 @@ std::vector<Row> run_instance(const Instance& inst, const BenchOptions& o, Bench
     ++sum.bound_conflicts;
     if (o.report)
       o.report(fmt::format("BOUND CONFLICT on {}: {} proves a lower bound {:.6f} above the verified cost {:.6f} of {}",
-                           inst.name, tightest->method, lb, *cheapest->cost, cheapest->method));
+                           instance, tightest->method, lb, *cheapest->cost, cheapest->method));
   }
   if (cheapest)
     for (const auto& r : rows)
       if (r.status == "infeasible") {
         ++sum.bound_conflicts;
         if (o.report)
-          o.report(fmt::format("BOUND CONFLICT on {}: {} says infeasible, but {} found a verified plan", inst.name,
+          o.report(fmt::format("BOUND CONFLICT on {}: {} says infeasible, but {} found a verified plan", instance,
                                r.method, cheapest->method));
       }
-  return rows;
 }
 
 BenchSummary run_bench(const std::vector<Instance>& instances, const BenchOptions& o) {
   BenchSummary sum;
-  const std::size_t runs = instances.size() * o.methods.size();
+  const std::size_t per = o.methods.size() + o.externals.size();
+  const std::size_t runs = instances.size() * per;
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    auto rows = run_instance(instances[i], o, sum, i * o.methods.size(), runs);
+    auto rows = run_instance(instances[i], o, sum, i * per, runs);
     if (sum.interrupted) break;
     for (auto& r : rows) sum.rows.push_back(std::move(r));
   }

@@ -80,8 +80,18 @@ struct Row {
   std::string message;                // why error / infeasible, notes
 };
 
+// An outside program run on every instance (`bench --external`): a /bin/sh
+// command whose {scenario}, {plan} and {time_limit} are replaced by a
+// scenario file it reads, the plan file it must write (both shell-quoted)
+// and the time limit in seconds (external.hpp).
+struct External {
+  std::string name;     // its method column
+  std::string command;
+};
+
 struct BenchOptions {
   std::vector<std::string> methods;
+  std::vector<External> externals;  // run after the methods, in this order
   double time_limit = 10;  // seconds per method and instance
   std::optional<mission::CostKind> objective;  // default: the scenario's
   PlannerFactory make;
@@ -105,6 +115,7 @@ struct BenchSummary {
   int bound_conflicts = 0;  // instances where a proven bound exceeds a verified cost (bugs)
   int crashes = 0;          // solves that died (signal, or no result): bugs
   bool interrupted = false;  // the stop flag was raised: rows hold the instances completed before
+  int outside_invalid = 0;  // plans made elsewhere (external, gap) that failed verification: not ours
 };
 
 // The best proven bound of an instance's rows (max over the bounds of rows
@@ -112,7 +123,15 @@ struct BenchSummary {
 double best_bound(const std::vector<Row>& rows);
 double gap_to(double cost, double bound);
 
-// Runs every method on one instance; rows in method order. `run0` numbers
+// The gaps of an instance's rows to their best bound, and the cross-checks
+// a correct set of methods never trips (a bound above a verified cost, an
+// "infeasible" beside a verified plan). Rows from `first_outside` on hold
+// plans made elsewhere: they prove no bound, and one whose verified cost
+// meets the best proven bound is marked optimal (that proves it).
+void finish_instance(std::vector<Row>& rows, std::size_t first_outside, const std::string& instance,
+                     const BenchOptions& o, BenchSummary& sum);
+
+// Runs every method, then every external, on one instance; rows in that order. `run0` numbers
 // the progress calls.
 std::vector<Row> run_instance(const Instance& inst, const BenchOptions& o, BenchSummary& sum, std::size_t run0 = 0,
                               std::size_t runs = 0);
