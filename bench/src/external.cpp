@@ -51,13 +51,13 @@ std::vector<External> parse_externals(const std::vector<std::string>& args, cons
       e.command = a;
     }
     if (e.command.find_first_not_of(" \t") == std::string::npos)
-      throw std::invalid_argument(fmt::format("--external {}: empty command", a));
+      throw std::invalid_argument(fmt::format("\"{}\": empty command", a));
     if (e.command.find("{plan}") == std::string::npos)
       throw std::invalid_argument(
-          fmt::format("--external {}: the command has no {{plan}} (where it must write its plan)", a));
+          fmt::format("\"{}\": the command has no {{plan}} (where it must write its plan)", a));
     const bool taken = std::find(methods.begin(), methods.end(), e.name) != methods.end() ||
                        std::any_of(out.begin(), out.end(), [&](const External& x) { return x.name == e.name; });
-    if (taken) throw std::invalid_argument(fmt::format("--external {}: the name \"{}\" is taken", a, e.name));
+    if (taken) throw std::invalid_argument(fmt::format("\"{}\": the name \"{}\" is taken (a method or another --external)", a, e.name));
     out.push_back(std::move(e));
   }
   return out;
