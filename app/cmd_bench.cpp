@@ -187,7 +187,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--external", a->externals,
                   "Also run this program on every instance: [NAME=]'CMD {scenario} {plan}' through /bin/sh "
-                  "({time_limit} too); its plan is verified and scored (repeatable; docs/results.md)");
+                  "({time_limit} too); its plan is verified and scored (repeatable; docs/results.md)")
+      ->allow_extra_args(false);  // one command per --external: scenario files may follow
   cmd->add_option("--from-csv", a->from_csv, "Render the markdown from these CSV files (concatenated shards); run nothing");
   cmd->callback([&run, a, fam, veh, tsk, sds] {
     const bool grid_given = fam->count() + veh->count() + tsk->count() + sds->count() > 0;

@@ -103,7 +103,8 @@ void add_gap_command(CLI::App& app, Runner& run) {
   cmd->add_option("PLAN", a->plans, "Plan files (JSON)")->required();
   auto* methods = cmd->add_option("--bound-method", a->bound_methods,
                                   "Methods run to prove the bound, comma-separated or repeated; the best bound "
-                                  "any proves counts (default: exact)");
+                                  "any proves counts (default: exact)")
+                     ->allow_extra_args(false);  // plan files may follow
   cmd->add_option("--time-limit", a->time_limit, "Seconds per bounding method")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -26,7 +26,7 @@ spaplan_bench_cli(gap_solve_exact EXIT 0 ARGS solve ${EX32} --method exact -o ga
 # because the verified cost meets a proven bound.
 spaplan_bench_cli(gap_exact_plan EXIT 0 ARGS gap ${EX32} gap-exact.json DEPENDS gap_solve_exact
                   OUT_REGEX "Bound: [0-9.]+, proven by exact\\..*\n\\| example-3-2 \\| exact \\(gap-exact\\.json\\) \\| gap-exact\\.json \\| optimal \\| [0-9.]+ \\|  \\| 0\\.00% \\|")
-spaplan_bench_cli(gap_csv EXIT 0 ARGS gap ${EX32} gap-exact.json --bound-method greedy,exact --csv - --deterministic
+spaplan_bench_cli(gap_csv EXIT 0 ARGS gap ${EX32} --bound-method greedy,exact gap-exact.json --csv - --deterministic
                   DEPENDS gap_solve_exact
                   OUT_REGEX "^instance,family,vehicles,tasks,seed,objectives,method,status,cost,lower_bound,gap,seconds,nodes,message\nexample-3-2,,3,3,0,6,greedy,[^\n]*\nexample-3-2,,3,3,0,6,exact,optimal,[^\n]*\nexample-3-2,,3,3,0,6,exact \\(gap-exact\\.json\\),optimal,[0-9.]+,,0\\.000000,0\\.0000,,")
 spaplan_bench_cli(gap_user_bound EXIT 0 ARGS gap ${EX32} gap-exact.json --bound 100 DEPENDS gap_solve_exact
@@ -52,8 +52,9 @@ spaplan_bench_cli(bench_external_sleeps EXIT 0 ARGS bench ${EX32} --methods gree
                   --external "slow=sleep 60 # {plan}"
                   OUT_REGEX ",slow,time_limit,,,,[0-9.]+,,killed: still running 0\\.2 s after the time limit of 1 s"
                   ERR_HAS "KILLED: slow on example-3-2")
-spaplan_bench_cli(bench_external_invalid EXIT 1 ARGS bench ${EX32} --methods exact --csv -
-                  --external "hand=cp ${BAD_PLAN} {plan}"
+# (The scenario after --external: one command per --external.)
+spaplan_bench_cli(bench_external_invalid EXIT 1 ARGS bench --methods exact --csv -
+                  --external "hand=cp ${BAD_PLAN} {plan}" ${EX32}
                   OUT_HAS ",hand,error,,,,"
                   ERR_HAS "INVALID PLAN: hand on example-3-2 (1 violation):")
 spaplan_bench_cli(bench_external_no_placeholder EXIT 2 ARGS bench ${EX32} --methods exact --external "true"
