@@ -373,9 +373,10 @@ void finish_instance(std::vector<Row>& rows, std::size_t first_outside, const st
       r.gap = gap_to(*r.cost, lb);
       if (!cheapest || *r.cost < *cheapest->cost) cheapest = &r;
       if (k >= first_outside && *r.cost <= lb + 1e-6 * std::max(1.0, std::abs(*r.cost))) {
-        r.status = schedule::to_string(schedule::Status::Optimal);
+        // Said in the message only: the status stays the plan's own
+        // (feasible), as for a built-in heuristic that happens to hit it.
         r.gap = 0.0;
-        r.message = fmt::format("optimal: the verified cost meets the proven bound {:.6g}{}{}", lb,
+        r.message = fmt::format("an optimum: the verified cost meets the proven bound {:.6g}{}{}", lb,
                                 r.message.empty() ? "" : "; ", r.message);
       }
     }

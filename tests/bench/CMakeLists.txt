@@ -22,13 +22,13 @@ spaplan_bench_cli(bench_files EXIT 0 ARGS bench ${PROJECT_SOURCE_DIR}/scenarios/
 set(EX32 ${PROJECT_SOURCE_DIR}/scenarios/paper/example-3-2.json)
 set(BAD_PLAN ${PROJECT_SOURCE_DIR}/tests/data/example-3-2-bad-plan.json)
 spaplan_bench_cli(gap_solve_exact EXIT 0 ARGS solve ${EX32} --method exact -o gap-exact.json OUT_REGEX "status optimal")
-# The exact optimum against the bound exact proves: gap 0, and optimal
-# because the verified cost meets a proven bound.
+# The exact optimum against the bound exact proves: gap 0 (the message
+# says it meets the proven bound; the status stays the file's feasible).
 spaplan_bench_cli(gap_exact_plan EXIT 0 ARGS gap ${EX32} gap-exact.json DEPENDS gap_solve_exact
-                  OUT_REGEX "Bound: [0-9.]+, proven by exact\\..*\n\\| example-3-2 \\| exact \\(gap-exact\\.json\\) \\| gap-exact\\.json \\| optimal \\| [0-9.]+ \\|  \\| 0\\.00% \\|")
+                  OUT_REGEX "Bound: [0-9.]+, proven by exact\\..*\n\\| example-3-2 \\| exact \\(gap-exact\\.json\\) \\| gap-exact\\.json \\| feasible \\| [0-9.]+ \\|  \\| 0\\.00% \\| an optimum: the verified cost meets the proven bound")
 spaplan_bench_cli(gap_csv EXIT 0 ARGS gap ${EX32} --bound-method greedy,exact gap-exact.json --csv - --deterministic
                   DEPENDS gap_solve_exact
-                  OUT_REGEX "^instance,family,vehicles,tasks,seed,objectives,method,status,cost,lower_bound,gap,seconds,nodes,message\nexample-3-2,,3,3,0,6,greedy,[^\n]*\nexample-3-2,,3,3,0,6,exact,optimal,[^\n]*\nexample-3-2,,3,3,0,6,exact \\(gap-exact\\.json\\),optimal,[0-9.]+,,0\\.000000,0\\.0000,,")
+                  OUT_REGEX "^instance,family,vehicles,tasks,seed,objectives,method,status,cost,lower_bound,gap,seconds,nodes,message\nexample-3-2,,3,3,0,6,greedy,[^\n]*\nexample-3-2,,3,3,0,6,exact,optimal,[^\n]*\nexample-3-2,,3,3,0,6,exact \\(gap-exact\\.json\\),feasible,[0-9.]+,,0\\.000000,0\\.0000,,")
 spaplan_bench_cli(gap_user_bound EXIT 0 ARGS gap ${EX32} gap-exact.json --bound 100 DEPENDS gap_solve_exact
                   OUT_HAS "Bound: 100, given with --bound: yours, not proven here.")
 # Remark 3.3's plan: reported with the verifier's message, never scored.

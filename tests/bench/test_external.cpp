@@ -12,7 +12,7 @@
 
 using namespace spaplan;
 
-TEST_CASE("--external arguments: names, defaults, refusals") {
+TEST_CASE("external arguments: names, defaults, refusals") {
   auto e = bench::parse_externals({"mine=./h {scenario} {plan}", "./g {plan}", "X=1 ./f {plan}", "./k {plan}"},
                                   {"exact"});
   REQUIRE(e.size() == 4);
@@ -122,7 +122,8 @@ TEST_CASE("bench with externals: scored beside the methods, never a bound") {
   const auto& r = sum.rows;
   CHECK(r[0].status == "optimal");
   CHECK(r[1].method == "copy");
-  CHECK(r[1].status == "optimal");  // its verified cost meets enumerate's proven optimum
+  CHECK(r[1].status == "feasible");  // not proven by it, though its cost meets enumerate's optimum
+  CHECK(r[1].message.rfind("an optimum: the verified cost meets the proven bound", 0) == 0);
   REQUIRE(r[1].gap);
   CHECK(*r[1].gap == 0);
   CHECK_FALSE(r[1].lower_bound);
@@ -151,7 +152,8 @@ TEST_CASE("gap reports: the best proven bound, or the user's") {
   CHECK(rep.bound == s.plan.cost);
   CHECK(rep.plans == std::vector<std::string>{"", "a.json", "b.json"});
   CHECK(rep.rows[1].method == "enumerate (a.json)");  // the bounding method has the name
-  CHECK(rep.rows[1].status == "optimal");
+  CHECK(rep.rows[1].status == "feasible");
+  CHECK(rep.rows[1].message.rfind("an optimum", 0) == 0);
   CHECK(rep.rows[1].gap == 0.0);
   CHECK(rep.rows[2].status == "error");
   CHECK_FALSE(rep.rows[2].cost);

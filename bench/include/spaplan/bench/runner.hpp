@@ -127,7 +127,8 @@ double gap_to(double cost, double bound);
 // a correct set of methods never trips (a bound above a verified cost, an
 // "infeasible" beside a verified plan). Rows from `first_outside` on hold
 // plans made elsewhere: they prove no bound, and one whose verified cost
-// meets the best proven bound is marked optimal (that proves it).
+// meets the best proven bound says so in its message (its status stays
+// feasible, as a built-in heuristic's does).
 void finish_instance(std::vector<Row>& rows, std::size_t first_outside, const std::string& instance,
                      const BenchOptions& o, BenchSummary& sum);
 
