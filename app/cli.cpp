@@ -50,6 +50,7 @@ int run_cli(int argc, char** argv) {
   add_replan_command(app, run);
   add_import_command(app, run);
   add_bench_command(app, run);
+  add_gap_command(app, run);
   add_generate_command(app, run);
   add_amase_commands(app, run);
   add_serve_command(app, run);
