@@ -31,6 +31,8 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+# The Python module's option; it turns on -fPIC when the module is built.
+include(python/options.cmake)
 
 # Warnings for our own targets only (never for the imported libraries).
 add_library(spaplan_warnings INTERFACE)
@@ -91,6 +93,9 @@ add_subdirectory(formulation)
 add_subdirectory(pipeline)
 add_subdirectory(api)
 add_subdirectory(bench)
+if(SPAPLAN_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(replan)
 add_subdirectory(service)
 add_subdirectory(app)

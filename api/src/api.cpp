@@ -13,6 +13,7 @@
 #include "spaplan/schedule/problem.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "spaplan/spec/ast.hpp"
 
 #ifndef SPAPLAN_VERSION_STRING
 #define SPAPLAN_VERSION_STRING "unknown"
@@ -35,6 +36,41 @@ Scenario scenario_from_json(const nlohmann::json& j, const std::string& source) 
 }
 
 nlohmann::json to_json(const Scenario& s) { return nlohmann::json::parse(mission::write_scenario_json(s)); }
+
+namespace {
+
+// Marks the atoms of `t` that run when every `+` takes its first branch.
+void mark_first_choice(const spec::Term& t, std::vector<bool>& marked) {
+  if (t.is_atom()) {
+    if (t.atom >= 0 && t.atom < static_cast<int>(marked.size())) marked[t.atom] = true;
+    return;
+  }
+  if (t.op == spec::Op::Alt) {
+    if (!t.kids.empty()) mark_first_choice(t.kids.front(), marked);
+    return;
+  }
+  for (const auto& k : t.kids) mark_first_choice(k, marked);
+}
+
+}  // namespace
+
+std::vector<Objective> objectives(const Scenario& s) {
+  mission::Mission m(s);
+  const schedule::Problem p = schedule::bind(m, s.objective, s.dot);
+  std::vector<bool> first(p.atom_count(), false);
+  mark_first_choice(p.term, first);
+  std::vector<Objective> out;
+  for (int a = 0; a < p.atom_count(); ++a) {
+    Objective o;
+    o.atom = a;
+    o.task = m.task(p.atoms[a].task).id;
+    o.text = p.atoms[a].text;
+    for (int v : p.atoms[a].vehicles) o.vehicles.push_back(m.vehicle(v).id);
+    o.first_choice = first[a];
+    out.push_back(std::move(o));
+  }
+  return out;
+}
 
 std::vector<std::string> methods() { return pipeline::planner_names(); }
 const PlannerSpecs* method_specs(const std::string& method) { return pipeline::find_planner(method); }
@@ -77,7 +113,7 @@ Solution solve(const Scenario& s, const SolveSettings& st) {
   out.seconds = v.seconds;
   out.result = std::move(v.result);
   if (out.result.plan) {
-    pipeline::finish_stats(*out.result.plan, stop, false);
+    pipeline::finish_stats(*out.result.plan, stop, st.deterministic);
     if (!v.violations.empty()) {
       // Never handed out: a plan that fails the semantics is a bug of its method.
       out.result = schedule::SolveResult::failure(fmt::format("the {} plan fails verification: {}", st.method,

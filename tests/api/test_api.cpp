@@ -151,3 +151,41 @@ TEST_CASE("api: the shipped scenarios load and solve with greedy into verified p
   }
   CHECK(solved >= 10);
 }
+
+TEST_CASE("api: deterministic solves give the same plan JSON, without wall-clock stats") {
+  const Scenario s = two_by_two();
+  SolveSettings st;
+  st.deterministic = true;
+  const Solution a = solve(s, st), b = solve(s, st);
+  REQUIRE(a.plan());
+  REQUIRE(b.plan());
+  CHECK(plan_json(*a.plan()) == plan_json(*b.plan()));
+  CHECK_FALSE(a.plan()->stats.contains("seconds"));
+  st.deterministic = false;
+  const Solution c = solve(s, st);
+  REQUIRE(c.plan());
+  CHECK(c.plan()->stats.contains("seconds"));
+}
+
+TEST_CASE("api: the spec's objectives, and the first-choice selection as orders") {
+  Scenario s = two_by_two();
+  s.spec = "(A@v1 + A@v2) || (B + C)";
+  const auto obj = objectives(s);
+  REQUIRE(obj.size() == 4);
+  CHECK(obj[0].atom == 0);
+  CHECK(obj[0].text == "A@v1");
+  CHECK(obj[0].vehicles == std::vector<std::string>{"v1"});
+  CHECK(obj[0].first_choice);
+  CHECK(obj[1].text == "A@v2");
+  CHECK_FALSE(obj[1].first_choice);
+  CHECK(obj[2].task == "B");
+  CHECK(obj[2].vehicles == std::vector<std::string>{"v1", "v2"});
+  CHECK(obj[2].first_choice);
+  CHECK_FALSE(obj[3].first_choice);
+  // Flying exactly the first choices is a plan.
+  Orders o;
+  for (const auto& x : obj)
+    if (x.first_choice) o[x.vehicles.back()].push_back({x.task, 0, x.atom});
+  const Plan p = plan_from_orders(s, o);
+  CHECK(verify(s, p).empty());
+}

@@ -52,6 +52,20 @@ struct Visit {
 // Orders by vehicle id, in flight order; vehicles not named fly nothing.
 using Orders = std::map<std::string, std::vector<Visit>>;
 
+// The spec's atomic objectives in written order (index: Visit::atom), each
+// with the vehicles that may fly it, for a heuristic to assign. first_choice
+// marks one valid selection: every `+` takes its first alternative (a
+// heuristic that does not choose can fly exactly those). Throws InputError
+// (or the spec's ParseError / BindError) when the spec does not bind.
+struct Objective {
+  int atom = -1;
+  std::string task;
+  std::string text;                   // as written: "A@v1" or "A"
+  std::vector<std::string> vehicles;  // the vehicles that may fly it, in scenario order
+  bool first_choice = true;
+};
+std::vector<Objective> objectives(const Scenario& s);
+
 // --- Solving -----------------------------------------------------------------
 struct SolveSettings {
   std::string method = "exact";  // a name of methods()
@@ -66,6 +80,9 @@ struct SolveSettings {
   // text read by their declared type and range: {"seed", "7"}.
   std::map<std::string, std::string> options;
   bool circle_loiters = false;               // waypoints: circles instead of hexagons
+  // Leave the wall-clock figures out of the plan's stats, as `solve
+  // --deterministic` does: the same input then gives the same plan_json.
+  bool deterministic = false;
   const std::atomic<bool>* stop = nullptr;   // raised: the solve stops, keeping its best plan
 };
 
