@@ -1,8 +1,9 @@
 # The Python module's tests (pytest, tests/python/test_spaplan.py), one ctest
-# test. Not registered when the module is not built (SPAPLAN_PYTHON OFF, as
-# in the sanitizer build); skipped when pytest is not installed.
-if(NOT SPAPLAN_PYTHON)
-  message(STATUS "tests/python: not registered (SPAPLAN_PYTHON is OFF: no Python module to test)")
+# test. Not registered when the module is not built (python/options.cmake:
+# SPAPLAN_PYTHON OFF, no pybind11, the sanitizer and fuzz builds); skipped
+# when the module's python has no pytest.
+if(NOT SPAPLAN_PYTHON_MODULE)
+  message(STATUS "tests/python: not registered (no Python module in this build: SPAPLAN_PYTHON, docs/python.md)")
   return()
 endif()
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE spaplan_no_pytest OUTPUT_QUIET ERROR_QUIET)

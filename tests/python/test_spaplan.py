@@ -5,6 +5,7 @@
 import json
 import math
 import os
+import pathlib
 import signal
 import subprocess
 import threading
@@ -62,6 +63,7 @@ def test_load_a_shipped_scenario():
     assert kinds["Debris"] == "area" and kinds["Ridge"] == "line" and kinds["B1"] == "point"
     assert "Debris@u1" in s.spec
     assert s.objective == "minmax"
+    assert spaplan.load_scenario(pathlib.Path(AVALANCHE)).name == "avalanche"
 
 
 def test_load_a_uxas_folder():
