@@ -11,13 +11,18 @@ namespace spaplan::python {
 
 py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+std::string python_error_text(const py::error_already_set& e) {
+  return fmt::format("{}: {}", py::str(e.type().attr("__name__")).cast<std::string>(),
+                     py::str(e.value()).cast<std::string>());
+}
+
 nlohmann::json from_python(const py::handle& o, const std::string& where) {
   std::string text;
   try {
     // allow_nan=False: JSON has no NaN or infinity, and spaplan reads JSON.
     text = py::module_::import("json").attr("dumps")(o, py::arg("allow_nan") = false).cast<std::string>();
   } catch (py::error_already_set& e) {
-    throw InputError(where, fmt::format("not representable as JSON: {}", e.what()));
+    throw InputError(where, "not representable as JSON: " + python_error_text(e));
   }
   return nlohmann::json::parse(text);
 }

@@ -18,6 +18,9 @@ namespace py = pybind11;
 py::object to_python(const nlohmann::json& j);
 nlohmann::json from_python(const py::handle& o, const std::string& where);
 
+// "TypeError: message", without the traceback error_already_set::what() adds.
+std::string python_error_text(const py::error_already_set& e);
+
 // {vehicle: [task | (task, option) | (task, option, atom), ...]}; throws
 // InputError naming `where`[vehicle][i] for anything else.
 Orders orders_from_python(const py::handle& o, const std::string& where);

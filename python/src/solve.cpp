@@ -154,11 +154,6 @@ void bind_context(py::module_& m) {
       .def("time_left", [](const Context& c) { return c.stop->time_left(); }, "seconds left, None without a limit");
 }
 
-std::string python_error_text(const py::error_already_set& e) {
-  return fmt::format("{}: {}", py::str(e.type().attr("__name__")).cast<std::string>(),
-                     py::str(e.value()).cast<std::string>());
-}
-
 void register_python_planner(const std::string& name, const py::function& fn, const std::string& summary) {
   // Leaked on purpose: the registry keeps its planners for the process's
   // life, and decrementing a Python object after finalization would crash.

@@ -302,3 +302,39 @@ def test_generate_is_the_clis_generator():
         assert s.to_json() == cli
     with pytest.raises(spaplan.InputError):
         spaplan.generate("nope", 2, 2, 1)
+
+
+def test_bad_inputs_are_input_errors_never_crashes():
+    s = spaplan.scenario_from_dict(TWO_BY_TWO)
+    for bad in ([1, 2], {"name": float("nan")}, {"name": "x"}):
+        with pytest.raises(spaplan.InputError):
+            spaplan.scenario_from_dict(bad)
+    for orders in (None, {"v1": "A"}, {1: ["A"]}, {"v1": [("A", "0")]}, {"v1": [("A", 0, 0, 0)]}):
+        with pytest.raises(spaplan.InputError):
+            spaplan.plan_from_orders(s, orders)
+    with pytest.raises(spaplan.InputError):
+        spaplan.plan_from_orders(s, {"v1": [("A", 5)], "v2": ["B", "C"]})  # no option 5
+    for kwargs in ({"options": {"seed": [1]}}, {"time_limit": float("nan")}, {"node_limit": -1},
+                   {"dot": "sometimes"}):
+        with pytest.raises(spaplan.InputError):
+            spaplan.solve(s, **kwargs)
+    # The spec is read when solving (as on the CLI): a located parse error.
+    with pytest.raises(spaplan.InputError) as e:
+        spaplan.solve(spaplan.scenario_from_dict(dict(TWO_BY_TWO, spec="A ||")))
+    assert e.value.where == "spec:1:5" and "expected an objective" in str(e.value)
+    with pytest.raises(spaplan.InputError):
+        spaplan.generate("mixed", 0, 5, 1)
+    # A plan of another scenario: violations, not a crash.
+    other = spaplan.solve(spaplan.load_scenario(AVALANCHE), "greedy").plan
+    assert spaplan.verify(s, other) != []
+
+
+def test_a_python_planner_may_call_spaplan():
+    def via_greedy(scenario, context):
+        plan = spaplan.solve(scenario, "greedy").plan  # a solve inside a solve
+        return {v.id: [(e.task, e.option, e.atom) for e in v.schedule] for v in plan.vehicles}
+
+    spaplan.register_planner("py-via-greedy", via_greedy)
+    s = spaplan.load_scenario(AVALANCHE)
+    r = spaplan.solve(s, "py-via-greedy")
+    assert r.ok and r.status == "feasible" and spaplan.verify(s, r.plan) == []
