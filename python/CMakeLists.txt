@@ -1,4 +1,4 @@
-# python/: the Python module `spaplan` (docs/python.md), pybind11 bindings
+# python/: the Python module `spaplan` (docs/api.md, "Python"), pybind11 bindings
 # of the public C++ API (spaplan::spaplan) and of the bench generator.
 # Built into build/python/spaplan.cpython-*.so; use it with
 # PYTHONPATH=build/python.

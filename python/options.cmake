@@ -1,4 +1,4 @@
-# SPAPLAN_PYTHON: the Python module (python/, docs/python.md). Read by the
+# SPAPLAN_PYTHON: the Python module (python/, docs/api.md, "Python"). Read by the
 # root CMakeLists before any library is added, because the static libraries
 # linked into the module (a shared object) must then be compiled with -fPIC.
 # It sets SPAPLAN_PYTHON_MODULE (ON: the module is built).

@@ -207,9 +207,14 @@ Plan plan_from_orders(const Scenario& s, const Orders& orders, const std::string
                       std::optional<CostKind> objective, std::optional<DotSemantics> dot) {
   mission::Mission m(s);
   schedule::Problem p = schedule::bind(m, objective.value_or(s.objective), dot.value_or(s.dot));
+  return plan_from_orders(p, orders, method);
+}
+
+Plan plan_from_orders(const schedule::Problem& p, const Orders& orders, const std::string& method,
+                      schedule::LoiterPattern loiter) {
   Plan plan = orders_plan(p, orders, method);
   // Orders made elsewhere prove nothing: feasible, no bound.
-  schedule::finish_plan(p, plan, Status::Feasible, kNoBound, schedule::LoiterPattern::Hexagon);
+  schedule::finish_plan(p, plan, Status::Feasible, kNoBound, loiter);
   return plan;
 }
 

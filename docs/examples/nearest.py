@@ -1,4 +1,4 @@
-# docs/python.md: a nearest-neighbour heuristic written in Python, registered
+# docs/api.md, "Python": a nearest-neighbour heuristic written in Python, registered
 # as a spaplan method, and its verified gap to exact's proven bound on the
 # generated families.    PYTHONPATH=build/python python3 docs/examples/nearest.py
 import math

@@ -1,4 +1,4 @@
-// The Python module `spaplan` (docs/python.md).
+// The Python module `spaplan` (docs/api.md, "Python").
 #include "convert.hpp"
 
 PYBIND11_MODULE(spaplan, m) {

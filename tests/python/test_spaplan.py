@@ -1,4 +1,4 @@
-# The Python module (python/, docs/python.md) as a user's script uses it:
+# The Python module (python/, docs/api.md, "Python") as a user's script uses it:
 # load, solve, verify, the CLI's plan JSON, orders made in Python, planners
 # written in Python, gaps. ctest runs it with PYTHONPATH at the built module
 # (tests/python/CMakeLists.txt).

@@ -139,6 +139,12 @@ std::vector<std::string> verify(const Scenario& s, const Plan& plan, std::option
 // (the message says why).
 Plan plan_from_orders(const Scenario& s, const Orders& orders, const std::string& method = "external",
                       std::optional<CostKind> objective = std::nullopt, std::optional<DotSemantics> dot = std::nullopt);
+// The same inside a planner's solve: timed on the problem it was given
+// (whose term may be a replan's residual, not the scenario's spec), its
+// waypoints drawn with `loiter`. A Planner subclass returns
+// schedule::result_of(plan) (it is feasible, with no bound).
+Plan plan_from_orders(const schedule::Problem& p, const Orders& orders, const std::string& method,
+                      schedule::LoiterPattern loiter = schedule::LoiterPattern::Hexagon);
 
 // The cost of per-vehicle completions, and the relative gap of a cost to a
 // proven lower bound: (cost - bound) / cost, 0 for a zero cost.

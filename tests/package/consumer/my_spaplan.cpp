@@ -70,11 +70,9 @@ class NearestNeighbour final : public Planner {
       orders[m.vehicle(best_v).id].push_back({m.task(best_t).id});
     }
     try {
-      // Timed, synchronized and costed by the timing every method uses.
-      Plan plan = plan_from_orders(m.scenario(), orders, "mine", p.cost, p.dot);
-      // Orders prove nothing: feasible, no bound (-inf); loiters as asked.
-      schedule::finish_plan(p, plan, Status::Feasible, -kInf, o.loiter);
-      return schedule::result_of(std::move(plan));
+      // Timed, synchronized and costed on the problem given, by the timing
+      // every method uses; orders prove nothing: feasible, no bound.
+      return schedule::result_of(plan_from_orders(p, orders, "mine", o.loiter));
     } catch (const InputError& e) {
       return schedule::SolveResult::failure(std::string("mine: ") + e.what());
     }
