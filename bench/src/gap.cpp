@@ -48,12 +48,7 @@ GapReport gap_report(const Instance& inst, const std::vector<PlanFile>& plans, c
     }
   }
   const std::size_t first_plan = rep.rows.size();
-  Row base;
-  base.instance = inst.name;
-  base.family = inst.family;
-  base.vehicles = inst.vehicles;
-  base.tasks = inst.tasks;
-  base.seed = inst.seed;
+  Row base = row_of(inst);
   for (const auto& a : problem.atoms) base.objectives += static_cast<int>(a.vehicles.size());
   for (const auto& f : plans) {
     base.method = label_of(f, rep.rows);

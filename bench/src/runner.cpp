@@ -298,14 +298,19 @@ Outcome solve_isolated(const schedule::Problem& problem, const Row& base, const 
 
 }  // namespace
 
+Row row_of(const Instance& inst) {
+  Row r;
+  r.instance = inst.name;
+  r.family = inst.family;
+  r.vehicles = inst.vehicles;
+  r.tasks = inst.tasks;
+  r.seed = inst.seed;
+  return r;
+}
+
 std::vector<Row> run_instance(const Instance& inst, const BenchOptions& o, BenchSummary& sum, std::size_t run0,
                               std::size_t runs) {
-  Row base;
-  base.instance = inst.name;
-  base.family = inst.family;
-  base.vehicles = inst.vehicles;
-  base.tasks = inst.tasks;
-  base.seed = inst.seed;
+  Row base = row_of(inst);
   // Bound once for all methods. A scenario that does not bind is an error
   // row for every method (the generator's tests rule this out for its own).
   std::optional<mission::Mission> mission;

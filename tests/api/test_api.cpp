@@ -6,7 +6,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "spaplan/mission/mission.hpp"
+#include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/verify.hpp"
 #include "spaplan/spaplan.hpp"
+#include "spaplan/spec/parser.hpp"
 #include "spaplan/testing/scenarios.hpp"
 
 using namespace spaplan;
@@ -71,6 +75,19 @@ TEST_CASE("api: orders made elsewhere are timed, verified and scored") {
   for (const auto& v : p.vehicles)
     for (const auto& o : v.schedule) (o.task == "C" ? c_start : ab_end) = o.task == "C" ? o.start : std::max(ab_end, o.end);
   CHECK(c_start >= ab_end - 1e-9);
+}
+
+TEST_CASE("api: orders timed on a planner's own problem (a residual term, not the scenario's spec)") {
+  const Scenario s = two_by_two();
+  mission::Mission m(s);
+  // The problem a replan might hand a planner: only C is left.
+  const schedule::Problem rest = schedule::bind(m, spec::parse("C"), CostKind::Minmax, DotSemantics::Completion);
+  const Orders orders = {{"v2", {{"C"}}}};
+  const Plan p = plan_from_orders(rest, orders, "mine");
+  CHECK(schedule::verify(rest, p).empty());
+  CHECK(p.status == Status::Feasible);
+  // On the scenario's own spec the same orders miss A and B.
+  CHECK_THROWS_AS(plan_from_orders(s, orders), InputError);
 }
 
 TEST_CASE("api: orders that are no plan are refused with a located message") {

@@ -3,7 +3,7 @@
 # SPAPLAN_PYTHON OFF, no pybind11, the sanitizer and fuzz builds); skipped
 # when the module's python has no pytest.
 if(NOT SPAPLAN_PYTHON_MODULE)
-  message(STATUS "tests/python: not registered (no Python module in this build: SPAPLAN_PYTHON, docs/api.md, "Python")")
+  message(STATUS "tests/python: not registered (no Python module in this build: SPAPLAN_PYTHON, docs/api.md, section Python)")
   return()
 endif()
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE spaplan_no_pytest OUTPUT_QUIET ERROR_QUIET)

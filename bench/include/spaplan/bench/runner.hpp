@@ -89,6 +89,9 @@ struct External {
   std::string command;
 };
 
+// A row of `inst` with its instance columns filled (no method yet).
+Row row_of(const Instance& inst);
+
 struct BenchOptions {
   std::vector<std::string> methods;
   std::vector<External> externals;  // run after the methods, in this order
