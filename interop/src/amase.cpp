@@ -63,7 +63,7 @@ int loiter_durations_in_seconds(const xml::File& f, pugi::xml_node original, pug
 }
 
 // Holds shorter than this are left out (AMASE never ends a loiter of 0 s).
-constexpr double kMinHold = 0.5;  // s
+constexpr double kMinAmaseHold = 0.5;  // s
 
 void set_duration(pugi::xml_node loiter, long long value) {
   xml::File::find(loiter, "Duration").text().set(std::to_string(value).c_str());
@@ -99,7 +99,7 @@ void add_releases(const std::string& name, pugi::xml_node mc, double at, pugi::x
     pugi::xml_node wp = waypoint_node(mc, route[i].number);
     pugi::xml_node loiter = wp.child("VehicleActionList").child("LoiterAction");
     if (!loiter) continue;
-    if (times[i].depart - times[i].arrive < kMinHold) {
+    if (times[i].depart - times[i].arrive < kMinAmaseHold) {
       wp.child("VehicleActionList").remove_child(loiter);
     } else {
       set_duration(loiter, -1);

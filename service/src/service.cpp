@@ -64,6 +64,12 @@ std::string join(const std::vector<long long>& ids) {
   return s;
 }
 
+}  // namespace
+
+// Named, not anonymous: Service::Impl holds them (GCC's subobject-linkage
+// rule, which a unity build applies to every file but the first).
+namespace state {
+
 struct Pending {
   int number = 0;
   std::string xml;
@@ -87,6 +93,13 @@ struct Current {
   std::set<std::string> lost;
   std::optional<long long> cfg_nodes;  // the UxAS cfg's NumberNodesMaximum
 };
+
+}  // namespace state
+
+using state::Current;
+using state::Pending;
+
+namespace {
 
 // The part of a plan from time `at` on: each vehicle's waypoints from `at`
 // (one past its last waypoint holds there). Every vehicle that flies gets

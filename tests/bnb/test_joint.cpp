@@ -22,7 +22,7 @@ using namespace spaplan;
 
 namespace {
 
-bool close(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
+using testing::same_cost;
 
 // The search's plan timed and checked as a planner's would be.
 schedule::Plan checked_plan(const schedule::Problem& p, const bnb::SearchResult& r) {
@@ -134,8 +134,8 @@ void check_wide_block(mission::CostKind cost, mission::DotSemantics dot) {
     const double opt = e.plan->cost;
     RC_ASSERT(b.status == schedule::Status::Optimal);
     const schedule::Plan plan = checked_plan(p, b);
-    RC_ASSERT(close(plan.cost, opt));
-    RC_ASSERT(close(b.lower_bound, opt));
+    RC_ASSERT(same_cost(plan.cost, opt));
+    RC_ASSERT(same_cost(b.lower_bound, opt));
   }
   // The greedy dive branched lazily: a verified plan no better than the
   // optimum whenever one exists.

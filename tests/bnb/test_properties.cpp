@@ -17,7 +17,7 @@ using namespace spaplan;
 
 namespace {
 
-bool close(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
+using testing::same_cost;
 
 std::string schedule_text(const schedule::Plan& p) {
   std::string s;
@@ -57,9 +57,9 @@ void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
   RC_ASSERT(b.status == schedule::Status::Optimal);
   RC_ASSERT(b.plan.has_value());
   RC_LOG() << "bnb " << b.plan->cost << "\n" << schedule_text(*b.plan);
-  RC_ASSERT(close(b.plan->cost, opt));
+  RC_ASSERT(same_cost(b.plan->cost, opt));
   RC_ASSERT(b.plan->optimal());
-  RC_ASSERT(close(b.plan->lower_bound, b.plan->cost));
+  RC_ASSERT(same_cost(b.plan->lower_bound, b.plan->cost));
   RC_ASSERT(schedule::verify(p, *b.plan).empty());
 
   RC_ASSERT(g.plan.has_value());
@@ -85,7 +85,7 @@ void check_instance(mission::CostKind cost, mission::DotSemantics dot) {
   off.values.set("dominance", false);
   const auto d = bb.solve(p, off, {});
   RC_ASSERT(d.plan.has_value());
-  RC_ASSERT(close(d.plan->cost, opt));
+  RC_ASSERT(same_cost(d.plan->cost, opt));
 
   // Deterministic: same plan, same node count.
   const auto b2 = bb.solve(p, {}, {});
@@ -123,7 +123,7 @@ void check_timed_instance(mission::CostKind cost, mission::DotSemantics dot) {
   RC_ASSERT(b.plan.has_value());
   RC_LOG() << "enumerate " << opt << "\n" << schedule_text(*e.plan) << "bnb " << b.plan->cost << "\n"
            << schedule_text(*b.plan);
-  RC_ASSERT(close(b.plan->cost, opt));
+  RC_ASSERT(same_cost(b.plan->cost, opt));
   RC_ASSERT(schedule::verify(p, *b.plan).empty());
   // Heuristics may fail on a feasible timed instance, never return a bad plan.
   const auto g = gr.solve(p, {}, {});
@@ -183,10 +183,10 @@ TEST_CASE("bnb equals enumerate on random layered missions under assignment orde
     RC_LOG() << "enumerate " << e.plan->cost << "\n" << schedule_text(*e.plan) << "bnb " << b.plan->cost << "\n"
              << schedule_text(*b.plan);
     RC_ASSERT(b.status == schedule::Status::Optimal);
-    RC_ASSERT(close(b.plan->cost, e.plan->cost));
+    RC_ASSERT(same_cost(b.plan->cost, e.plan->cost));
     RC_ASSERT(schedule::verify(f.problem, *b.plan).empty());
     schedule::SolveOptions off;
     off.values.set("dominance", false);
-    RC_ASSERT(close(bb.solve(f.problem, off, {}).plan->cost, e.plan->cost));
+    RC_ASSERT(same_cost(bb.solve(f.problem, off, {}).plan->cost, e.plan->cost));
   });
 }

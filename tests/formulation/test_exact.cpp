@@ -14,25 +14,14 @@
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "formulation_util.hpp"
 
 using namespace spaplan;
 using formulation::ExactPlanner;
 using schedule::Status;
 
-namespace {
+using spaplan::testing::with;
 
-// The options as text, read by exact's declarations (milp's are a subset).
-schedule::SolveOptions with(const std::vector<std::pair<std::string, std::string>>& extra) {
-  schedule::SolveOptions o;
-  const auto specs = ExactPlanner().specs().options;
-  for (const auto& [k, v] : extra) {
-    INFO(k << " = " << v);
-    REQUIRE(schedule::set_from_text(o.values, specs, k, v) == "");
-  }
-  return o;
-}
-
-}  // namespace
 
 TEST_CASE("exact matches enumerate on the shipped scenarios, by either proof") {
   int checked = 0;

@@ -11,20 +11,17 @@
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "formulation_util.hpp"
 
 using namespace spaplan;
 using formulation::refine;
 using formulation::RefineOptions;
 
-namespace {
+using spaplan::testing::optimal_assignment;
+using spaplan::testing::rel;
+using spaplan::testing::refine_options;
 
-// The optimal assignment of an instance (from the oracle).
-schedule::Assignment optimal_assignment(const schedule::Problem& p) {
-  schedule::EnumeratePlanner e;
-  auto r = e.solve(p, {}, {});
-  REQUIRE(r.plan);
-  return formulation::assignment_of(p, *r.plan);
-}
+namespace {
 
 mission::Scenario with_speeds(mission::Scenario s, const char* how) {
   for (auto& v : s.vehicles) {
@@ -41,15 +38,6 @@ mission::Scenario with_speeds(mission::Scenario s, const char* how) {
   }
   return s;
 }
-
-RefineOptions options(const char* backend, std::optional<double> weight = std::nullopt) {
-  RefineOptions o;
-  o.backend = backend;
-  o.energy_weight = weight;
-  return o;
-}
-
-double rel(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
 
 const char* kScenarios[] = {"scenarios/paper/forest-fire.json", "scenarios/paper/example-3-2-sync.json",
                             "scenarios/paper/example-3-2.json"};
@@ -79,7 +67,7 @@ TEST_CASE("refine: the NLP's derivatives are exact") {
       for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
         in.problem.cost = cost;
         INFO(path << " weight " << (w ? *w : -1) << " " << mission::to_string(cost));
-        auto e = formulation::testing::refine_derivative_errors(in.problem, a, options("ipopt", w));
+        auto e = formulation::testing::refine_derivative_errors(in.problem, a, refine_options("ipopt", w));
         CHECK(e.speed_variables > 0);
         CHECK(e.gradient < 1e-6);
         CHECK(e.jacobian < 1e-6);
@@ -98,7 +86,7 @@ TEST_CASE("refine: with min_speed = max_speed = speed the cost is earliest timin
       for (const char* backend : {"ipopt", "nlopt"}) {
         for (std::optional<double> w : {std::optional<double>(), std::optional<double>(0.001)}) {
           INFO(path << " " << mission::to_string(cost) << " " << backend << " weight " << (w ? *w : -1));
-          auto r = refine(in.problem, a, options(backend, w));
+          auto r = refine(in.problem, a, refine_options(backend, w));
           CHECK(r.ok);
           CHECK(rel(r.cost, nominal.cost) < 1e-6);
           CHECK(r.loiter == Approx(r.loiter_nominal).epsilon(1e-6).margin(1e-6));
@@ -116,8 +104,8 @@ TEST_CASE("refine: Ipopt and NLopt agree on the optimum") {
       const auto a = optimal_assignment(in.problem);
       for (std::optional<double> w : {std::optional<double>(), std::optional<double>(0.002)}) {
         INFO(path << " " << mission::to_string(cost) << " weight " << (w ? *w : -1));
-        auto ip = refine(in.problem, a, options("ipopt", w));
-        auto nl = refine(in.problem, a, options("nlopt", w));
+        auto ip = refine(in.problem, a, refine_options("ipopt", w));
+        auto nl = refine(in.problem, a, refine_options("nlopt", w));
         REQUIRE(ip.ok);
         REQUIRE(nl.ok);
         if (!w) {
@@ -139,7 +127,7 @@ TEST_CASE("refine: speed ranges cut loiter and energy without costing time (fore
   const auto nominal = schedule::earliest_timing(in.problem, a);
   for (const char* backend : {"ipopt", "nlopt"}) {
     INFO(backend);
-    auto r = refine(in.problem, a, options(backend));
+    auto r = refine(in.problem, a, refine_options(backend));
     REQUIRE(r.ok);
     CHECK(r.cost <= nominal.cost * (1 + 1e-7));
     CHECK(r.loiter < r.loiter_nominal - 1);
@@ -187,7 +175,7 @@ TEST_CASE("refine: a vehicle slows down to its loiter speed instead of circling"
   const auto a = optimal_assignment(in.problem);
   for (const char* backend : {"ipopt", "nlopt"}) {
     INFO(backend);
-    auto r = refine(in.problem, a, options(backend));
+    auto r = refine(in.problem, a, refine_options(backend));
     REQUIRE(r.ok);
     const auto& v1 = in.mission->vehicle(0);
     REQUIRE(r.leg_speeds[0].size() == 1);
@@ -220,8 +208,8 @@ TEST_CASE("refine: windows and ~ hold in the refined plan") {
       const auto nominal = schedule::earliest_timing(in.problem, a);
       for (std::optional<double> w : {std::optional<double>(), std::optional<double>(0.002)}) {
         INFO(in.name << " " << mission::to_string(cost) << " weight " << (w ? *w : -1));
-        auto ip = refine(in.problem, a, options("ipopt", w));
-        auto nl = refine(in.problem, a, options("nlopt", w));
+        auto ip = refine(in.problem, a, refine_options("ipopt", w));
+        auto nl = refine(in.problem, a, refine_options("nlopt", w));
         REQUIRE(ip.ok);
         REQUIRE(nl.ok);
         for (auto* r : {&ip, &nl}) {
@@ -247,7 +235,7 @@ TEST_CASE("refine: windows and ~ hold in the refined plan") {
   auto& in = cases.back();
   in.problem.cost = mission::CostKind::Cumulative;
   const auto a = optimal_assignment(in.problem);
-  auto r = refine(in.problem, a, options("ipopt"));
+  auto r = refine(in.problem, a, refine_options("ipopt"));
   REQUIRE(r.ok);
   CHECK(r.loiter < r.loiter_nominal - 1);
   CHECK(r.energy < r.energy_nominal);
@@ -264,7 +252,7 @@ TEST_CASE("refine: with fixed speeds, windows and ~ keep earliest timing's cost"
       const auto nominal = schedule::earliest_timing(in.problem, a);
       for (const char* backend : {"ipopt", "nlopt"}) {
         INFO(path << " " << mission::to_string(cost) << " " << backend);
-        auto r = refine(in.problem, a, options(backend));
+        auto r = refine(in.problem, a, refine_options(backend));
         CHECK(r.ok);
         CHECK(rel(r.cost, nominal.cost) < 1e-6);
         CHECK(schedule::verify(in.problem, r.plan).empty());
@@ -284,7 +272,7 @@ TEST_CASE("refine: a near-zero energy weight flies the critical legs at max spee
       REQUIRE(at_max.feasible);
       for (const char* backend : {"ipopt", "nlopt"}) {
         INFO(path << " " << mission::to_string(cost) << " " << backend);
-        auto r = refine(in.problem, a, options(backend, 1e-6));
+        auto r = refine(in.problem, a, refine_options(backend, 1e-6));
         REQUIRE(r.ok);
         CHECK(r.cost < nominal.cost);
         CHECK(rel(r.cost, at_max.cost) < 1e-6);
@@ -339,8 +327,8 @@ TEST_CASE("refine: the same input gives the same plan, bit for bit") {
   for (const char* backend : {"ipopt", "nlopt"}) {
     for (std::optional<double> w : {std::optional<double>(), std::optional<double>(0.002)}) {
       INFO(backend << " weight " << (w ? *w : -1));
-      auto r1 = refine(in.problem, a, options(backend, w));
-      auto r2 = refine(in.problem, a, options(backend, w));
+      auto r1 = refine(in.problem, a, refine_options(backend, w));
+      auto r2 = refine(in.problem, a, refine_options(backend, w));
       REQUIRE(r1.ok);
       REQUIRE(r2.ok);
       for (auto* r : {&r1, &r2}) r->plan.stats.erase("refine_seconds");

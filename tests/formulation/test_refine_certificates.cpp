@@ -14,38 +14,18 @@
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "formulation_util.hpp"
 
 using namespace spaplan;
 using formulation::RefineOptions;
 using schedule::Status;
 
+using spaplan::testing::with;
+using spaplan::testing::optimal_assignment;
+using spaplan::testing::rel;
+using spaplan::testing::refine_options;
+
 namespace {
-
-// The options as text, read by exact's declarations (milp's are a subset).
-schedule::SolveOptions with(const std::vector<std::pair<std::string, std::string>>& extra) {
-  schedule::SolveOptions o;
-  const auto specs = formulation::ExactPlanner().specs().options;
-  for (const auto& [k, v] : extra) {
-    INFO(k << " = " << v);
-    REQUIRE(schedule::set_from_text(o.values, specs, k, v) == "");
-  }
-  return o;
-}
-
-RefineOptions options(const char* backend, std::optional<double> weight = std::nullopt) {
-  RefineOptions o;
-  o.backend = backend;
-  o.energy_weight = weight;
-  return o;
-}
-
-double rel(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
-
-schedule::Assignment optimal_assignment(const schedule::Problem& p) {
-  auto r = schedule::EnumeratePlanner().solve(p, {}, {});
-  REQUIRE(r.plan);
-  return formulation::assignment_of(p, *r.plan);
-}
 
 // Two vehicles with headings and bank limits, line tasks (entries with a
 // heading) and a sync: the Dubins legs are much longer than straight lines
@@ -126,7 +106,7 @@ TEST_CASE("refine under Dubins travel uses the verifier's leg lengths") {
   for (const char* backend : {"ipopt", "nlopt"}) {
     for (std::optional<double> w : {std::optional<double>(), std::optional<double>(1e-6)}) {
       INFO(backend << " weight " << (w ? *w : -1));
-      auto r = formulation::refine(in.problem, a, options(backend, w));
+      auto r = formulation::refine(in.problem, a, refine_options(backend, w));
       REQUIRE(r.ok);
       const auto errs = schedule::verify(in.problem, r.plan);
       for (const auto& e : errs) UNSCOPED_INFO(e);
@@ -313,7 +293,7 @@ TEST_CASE("the refinement is convex: every starting point gives the same optimum
         for (std::optional<double> f : {std::optional<double>(), std::optional<double>(0.0), std::optional<double>(0.3),
                                         std::optional<double>(1.0)}) {
           INFO(backend << " start " << (f ? *f : -1));
-          auto o = options(backend, w);
+          auto o = refine_options(backend, w);
           o.start_fraction = f;
           auto r = formulation::refine(in.problem, a, o);
           REQUIRE(r.ok);
@@ -338,7 +318,7 @@ TEST_CASE("a refinement cut short is not certified global") {
   const auto a = optimal_assignment(in.problem);
   for (const char* backend : {"ipopt", "nlopt"}) {
     INFO(backend);
-    auto o = options(backend);
+    auto o = refine_options(backend);
     o.stop_requested = [] { return true; };
     auto r = formulation::refine(in.problem, a, o);
     CHECK_FALSE(r.global);

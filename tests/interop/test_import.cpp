@@ -10,37 +10,21 @@
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
+#include "import_util.hpp"
 
 using namespace spaplan;
 using spaplan::testing::TempDir;
+using spaplan::testing::error_of;
+using spaplan::testing::has_warning;
+using spaplan::testing::task;
 using spaplan::testing::uxas_dir;
 
 namespace {
-
-const mission::Task& task(const mission::Scenario& s, const std::string& id) {
-  auto it = std::find_if(s.tasks.begin(), s.tasks.end(), [&](const auto& t) { return t.id == id; });
-  REQUIRE(it != s.tasks.end());
-  return *it;
-}
 
 std::vector<std::string> ids_of(const std::vector<mission::Zone>& zones) {
   std::vector<std::string> out;
   for (const auto& z : zones) out.push_back(z.id);
   return out;
-}
-
-bool has_warning(const interop::ImportResult& r, const std::string& part) {
-  return std::any_of(r.warnings.begin(), r.warnings.end(),
-                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
-}
-
-std::string error_of(const std::string& dir) {
-  try {
-    interop::import_uxas(dir);
-  } catch (const mission::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 // A minimal valid folder: one vehicle, one point task, a request.

@@ -10,34 +10,18 @@
 #include "spaplan/interop/geodesy.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
+#include "import_util.hpp"
 
 using namespace spaplan;
 using spaplan::testing::TempDir;
+using spaplan::testing::error_of;
+using spaplan::testing::has_warning;
+using spaplan::testing::task;
 using spaplan::testing::uxas_dir;
 
 namespace {
 
 std::string messages(const std::string& example) { return uxas_dir(example) + "/MessagesToSend"; }
-
-const mission::Task& task(const mission::Scenario& s, const std::string& id) {
-  auto it = std::find_if(s.tasks.begin(), s.tasks.end(), [&](const auto& t) { return t.id == id; });
-  REQUIRE(it != s.tasks.end());
-  return *it;
-}
-
-bool has_warning(const interop::ImportResult& r, const std::string& part) {
-  return std::any_of(r.warnings.begin(), r.warnings.end(),
-                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
-}
-
-std::string error_of(const std::string& dir, const interop::ImportOptions& o = {}) {
-  try {
-    interop::import_uxas(dir, o);
-  } catch (const mission::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 mission::Point local(const mission::Scenario& s, double lat, double lon) {
   return interop::LocalFrame::of(s).to_local({lat, lon});

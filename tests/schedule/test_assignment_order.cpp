@@ -135,13 +135,13 @@ namespace {
 using spec::Op;
 using spec::Term;
 
-std::string random_term(int& next, int depth, bool root = false) {
+std::string random_order_term(int& next, int depth, bool root = false) {
   if (depth == 0 || (!root && *rc::gen::inRange(0, 3) == 0)) return "T" + std::to_string(next++);
   static const char* ops[] = {" + ", " || ", " . ", " . ", " S ", " ~ "};
   const char* op = ops[*rc::gen::inRange(0, 6)];
   const int n = *rc::gen::inRange(2, 4);
   std::string out = "(";
-  for (int i = 0; i < n; ++i) out += (i ? op : "") + random_term(next, depth - 1);
+  for (int i = 0; i < n; ++i) out += (i ? op : "") + random_order_term(next, depth - 1);
   return out + ")";
 }
 
@@ -287,7 +287,7 @@ struct Definition {
 TEST_CASE("assignment order: verify and the timing agree with a direct search for the global sequence") {
   rc::prop("verdicts == the definition", [] {
     int next = 0;
-    const std::string spec = random_term(next, 3, true);
+    const std::string spec = random_order_term(next, 3, true);
     RC_PRE(next >= 2 && next <= 9);
     const int V = *rc::gen::inRange(1, 4);
     std::string vehicles = "[", tasks = "[";

@@ -7,15 +7,15 @@
 using namespace spaplan;
 
 namespace {
-const char* kVehicles =
+const char* kEnumVehicles =
     R"([{"id": "v1", "position": [0, 0], "speed": 10}, {"id": "v2", "position": [1000, 0], "speed": 10}])";
-const char* kTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
+const char* kEnumTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
                          {"id": "B", "position": [900, 0], "duration": 5},
                          {"id": "C", "position": [500, 0], "duration": 5}])";
 }  // namespace
 
 TEST_CASE("enumerate picks the nearer vehicle for each bare task") {
-  auto f = testing::make_instance(kVehicles, kTasks, "A || B");
+  auto f = testing::make_instance(kEnumVehicles, kEnumTasks, "A || B");
   schedule::EnumeratePlanner e;
   auto r = e.solve(f.problem, {}, {});
   REQUIRE(r.status == schedule::Status::Optimal);
@@ -29,8 +29,8 @@ TEST_CASE("enumerate picks the nearer vehicle for each bare task") {
 TEST_CASE("enumerate minmax balances, cumulative concentrates") {
   // C is in the middle; a single vehicle doing all three on the way is
   // cheap cumulatively, but minmax prefers splitting.
-  auto cum = testing::make_instance(kVehicles, kTasks, "A || B || C", mission::CostKind::Cumulative);
-  auto mm = testing::make_instance(kVehicles, kTasks, "A || B || C", mission::CostKind::Minmax);
+  auto cum = testing::make_instance(kEnumVehicles, kEnumTasks, "A || B || C", mission::CostKind::Cumulative);
+  auto mm = testing::make_instance(kEnumVehicles, kEnumTasks, "A || B || C", mission::CostKind::Minmax);
   schedule::EnumeratePlanner e;
   auto rc = e.solve(cum.problem, {}, {});
   auto rm = e.solve(mm.problem, {}, {});
@@ -43,7 +43,7 @@ TEST_CASE("enumerate minmax balances, cumulative concentrates") {
 }
 
 TEST_CASE("enumerate reports infeasible specs with the reason") {
-  auto f = testing::make_instance(kVehicles, kTasks, "A@v2 S (B@v1 || C@v1)");
+  auto f = testing::make_instance(kEnumVehicles, kEnumTasks, "A@v2 S (B@v1 || C@v1)");
   schedule::EnumeratePlanner e;
   auto r = e.solve(f.problem, {}, {});
   CHECK(r.status == schedule::Status::Infeasible);
@@ -58,7 +58,7 @@ TEST_CASE("enumerate refuses instances too large for it") {
     spec += (i ? " || T" : "T") + std::to_string(i);
   }
   tasks += "]";
-  auto f = testing::make_instance(kVehicles, tasks, spec);
+  auto f = testing::make_instance(kEnumVehicles, tasks, spec);
   schedule::EnumeratePlanner e;
   auto r = e.solve(f.problem, {}, {});
   CHECK_FALSE(r.ok());
@@ -66,7 +66,7 @@ TEST_CASE("enumerate refuses instances too large for it") {
 }
 
 TEST_CASE("enumerate is deterministic") {
-  auto f = testing::make_instance(kVehicles, kTasks, "(A + C) || B");
+  auto f = testing::make_instance(kEnumVehicles, kEnumTasks, "(A + C) || B");
   schedule::EnumeratePlanner e;
   auto a = e.solve(f.problem, {}, {});
   auto b = e.solve(f.problem, {}, {});

@@ -17,8 +17,8 @@ namespace st = schedule::structure;
 
 namespace {
 
-const char* kVehicles = R"([{"id": "v1", "position": [0, 0], "speed": 10}])";
-const char* kTasks = R"([{"id": "A", "position": [1, 0]}, {"id": "B", "position": [2, 0]},
+const char* kStructVehicles = R"([{"id": "v1", "position": [0, 0], "speed": 10}])";
+const char* kStructTasks = R"([{"id": "A", "position": [1, 0]}, {"id": "B", "position": [2, 0]},
                          {"id": "C", "position": [3, 0]}, {"id": "D", "position": [4, 0]}])";
 
 std::vector<int> keep(std::vector<int> v, const std::vector<bool>& sel) {
@@ -39,7 +39,7 @@ TEST_CASE("structure: the whole-term lists restricted to a selection are the sel
   };
   for (const char* spec : specs) {
     INFO("spec: " << spec);
-    auto f = testing::make_instance(kVehicles, kTasks, spec);
+    auto f = testing::make_instance(kStructVehicles, kStructTasks, spec);
     const auto& t = f.problem.term;
     const int A = f.problem.atom_count();
     int selections = 0;

@@ -14,16 +14,16 @@ using schedule::earliest_timing;
 
 namespace {
 // v1 reaches A at 10 s, v2 reaches B at 10 s, v3 reaches C at 1 s.
-const char* kVehicles = R"([{"id": "v1", "position": [0, 0], "speed": 10},
+const char* kWindowsVehicles = R"([{"id": "v1", "position": [0, 0], "speed": 10},
                             {"id": "v2", "position": [0, 100], "speed": 10},
                             {"id": "v3", "position": [300, 10], "speed": 10}])";
-const char* kTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
+const char* kWindowsTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
                          {"id": "B", "position": [0, 200], "duration": 7},
                          {"id": "C", "position": [300, 0], "duration": 3},
                          {"id": "F", "position": [0, 1100], "duration": 7}])";
 
 testing::Instance fx(const std::string& spec, mission::CostKind cost = mission::CostKind::Cumulative) {
-  return testing::make_instance(kVehicles, kTasks, spec, cost);
+  return testing::make_instance(kWindowsVehicles, kWindowsTasks, spec, cost);
 }
 }  // namespace
 

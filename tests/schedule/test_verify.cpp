@@ -8,9 +8,9 @@
 using namespace spaplan;
 
 namespace {
-const char* kVehicles =
+const char* kVerifyVehicles =
     R"([{"id": "v1", "position": [0, 0], "speed": 10, "max_speed": 20}, {"id": "v2", "position": [0, 100], "speed": 10}])";
-const char* kTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
+const char* kVerifyTasks = R"([{"id": "A", "position": [100, 0], "duration": 5},
                          {"id": "B", "position": [0, 200], "duration": 7},
                          {"id": "C", "position": [300, 0], "duration": 3}])";
 
@@ -29,7 +29,7 @@ bool any_contains(const std::vector<std::string>& errs, const std::string& what)
 }  // namespace
 
 TEST_CASE("verify accepts the enumerated plan and rejects tampering") {
-  auto f = testing::make_instance(kVehicles, kTasks, "A@v1 S (C@v1 || B@v2)");
+  auto f = testing::make_instance(kVerifyVehicles, kVerifyTasks, "A@v1 S (C@v1 || B@v2)");
   auto plan = solved(f);
   REQUIRE(schedule::verify(f.problem, plan).empty());
 
@@ -71,7 +71,7 @@ TEST_CASE("verify accepts the enumerated plan and rejects tampering") {
 }
 
 TEST_CASE("verify checks completion order of `.` and explains the violation") {
-  auto f = testing::make_instance(kVehicles, kTasks, "A@v1 . B@v2");
+  auto f = testing::make_instance(kVerifyVehicles, kVerifyTasks, "A@v1 . B@v2");
   auto plan = solved(f);
   REQUIRE(schedule::verify(f.problem, plan).empty());
   auto& b = plan.vehicles[1].schedule[0];
@@ -89,13 +89,13 @@ TEST_CASE("verify checks completion order of `.` and explains the violation") {
 }
 
 TEST_CASE("verify matches entries without atom by task and vehicle") {
-  auto f = testing::make_instance(kVehicles, kTasks, "A@v1 . B@v2");
+  auto f = testing::make_instance(kVerifyVehicles, kVerifyTasks, "A@v1 . B@v2");
   auto plan = solved(f);
   for (auto& v : plan.vehicles)
     for (auto& s : v.schedule) s.atom = -1;
   CHECK(schedule::verify(f.problem, plan).empty());
 
-  auto g = testing::make_instance(kVehicles, kTasks, "A@v1 . A@v1");
+  auto g = testing::make_instance(kVerifyVehicles, kVerifyTasks, "A@v1 . A@v1");
   auto plan2 = solved(g);
   for (auto& v : plan2.vehicles)
     for (auto& s : v.schedule) s.atom = -1;

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -12,6 +14,9 @@
 #include "spaplan/schedule/problem.hpp"
 
 namespace spaplan::testing {
+
+// Two costs equal up to the searches' relative tolerance.
+inline bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
 
 // A mission and the problem bound to it (the problem points into the
 // mission, hence the unique_ptr).
