@@ -25,3 +25,5 @@ target_link_libraries(spaplan_app_lib PUBLIC spaplan::pipeline spaplan::schedule
 
 add_executable(spaplan main.cpp)
 target_link_libraries(spaplan PRIVATE spaplan_app_lib spaplan_warnings)
+# `spaplan --version` says the project's version (as spaplan::version() does).
+target_compile_definitions(spaplan_app_lib PRIVATE SPAPLAN_VERSION_STRING="${PROJECT_VERSION}")

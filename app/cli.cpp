@@ -41,7 +41,7 @@ namespace spaplan::app {
 int run_cli(int argc, char** argv) {
   CLI::App app{"spaplan: mission planning for teams of unmanned vehicles (Synchronized Process Algebra)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "spaplan 0.1.0");
+  app.set_version_flag("--version", "spaplan " SPAPLAN_VERSION_STRING);
   Runner run;
   // One line per subcommand (each in its cmd_*.cpp).
   add_parse_command(app, run);

@@ -8,6 +8,8 @@ function(spaplan_cli_test name)
   spaplan_check_cli(${name} PREFIX cli WORKDIR ${WORK} ${ARGN})
 endfunction()
 
+# The project's version (CMakeLists.txt), as spaplan::version() says it.
+spaplan_cli_test(version EXIT 0 ARGS --version OUT_REGEX "^spaplan ${PROJECT_VERSION}\n")
 spaplan_cli_test(parse_example EXIT 0 ARGS parse "((A@v1 + A@v2) || B@v3) . (C@v1 + C@v2 + C@v3)"
                  OUT_REGEX "^\\(\\(A@v1 \\+ A@v2\\) \\|\\| B@v3\\) \\. \\(C@v1 \\+ C@v2 \\+ C@v3\\)\n")
 spaplan_cli_test(parse_uxas EXIT 0 ARGS parse --syntax uxas "|(.(p1 +(p3 p5)) .(p2 p4 p6))")
