@@ -24,6 +24,7 @@
 
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "child.hpp"
 
 namespace spaplan::bench {
 
@@ -189,21 +190,9 @@ bool has_exited(pid_t pid) {
 Ran run_command(const std::string& command, const BenchOptions& o) {
   Ran ran;
   int fds[2];
-  if (::pipe(fds) != 0) {
-    ran.err = fmt::format("cannot create a pipe: {}", std::strerror(errno));
-    return ran;
-  }
-  std::cout.flush();
-  std::cerr.flush();
-  std::fflush(nullptr);
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    ran.err = fmt::format("cannot fork: {}", std::strerror(errno));
-    return ran;
-  }
+  const pid_t pid = detail::fork_with_pipe(fds, &ran.err);
+  if (pid < 0) return ran;
   if (pid == 0) {
     ::close(fds[0]);
     exec_child(command, fds[1]);

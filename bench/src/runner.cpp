@@ -25,6 +25,7 @@
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/schedule/problem.hpp"
 #include "spaplan/pipeline/pipeline.hpp"
+#include "child.hpp"
 #include "text.hpp"
 
 namespace spaplan::bench {
@@ -204,17 +205,10 @@ void write_all(int fd, const std::string& s) {
 Outcome solve_isolated(const schedule::Problem& problem, const Row& base, const BenchOptions& o) {
   if (!o.make || !o.make(base.method)) throw std::invalid_argument(fmt::format("unknown method \"{}\"", base.method));
   int fds[2];
-  if (::pipe(fds) != 0) return solve_here(problem, base, o);
-  std::cout.flush();  // the child must not write the parent's buffered output again
-  std::cerr.flush();
-  std::fflush(nullptr);
+  std::string no_child;
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return solve_here(problem, base, o);
-  }
+  const pid_t pid = detail::fork_with_pipe(fds, &no_child);
+  if (pid < 0) return solve_here(problem, base, o);  // no child to be had: solve here
   if (pid == 0) {
     ::close(fds[0]);
     // Default actions, so a crash ends the child instead of running the
