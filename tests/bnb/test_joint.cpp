@@ -66,11 +66,7 @@ spaplan::testing::RandomSpec gen_wide_block() {
   const int T = *rc::gen::inRange(3, 7);
   const int N = *rc::gen::inRange(4, 9);
   spaplan::testing::RandomSpec r;
-  r.vehicles = "[";
-  for (int v = 0; v < V; ++v)
-    r.vehicles += fmt::format("{}{{\"id\": \"v{}\", \"position\": [{}, {}], \"speed\": {}}}", v ? "," : "", v + 1,
-                              *rc::gen::inRange(0, 4) * 300, *rc::gen::inRange(0, 4) * 300, *rc::gen::inRange(5, 30));
-  r.vehicles += "]";
+  r.vehicles = spaplan::testing::gen_vehicles(V, [] { return *rc::gen::inRange(0, 4) * 300; });
   std::vector<std::vector<int>> eligible(T);
   r.tasks = "[";
   for (int t = 0; t < T; ++t) {

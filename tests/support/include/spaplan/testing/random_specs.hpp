@@ -86,6 +86,17 @@ struct RandomSpec {
   std::string vehicles, tasks, spec;
 };
 
+// V vehicles v1..vV (scenario JSON), each at (coord(), coord()) with a
+// speed of 5 to 29: one expression, so the values are drawn in one order.
+template <class Coord>
+std::string gen_vehicles(int V, Coord coord) {
+  std::string out = "[";
+  for (int v = 0; v < V; ++v)
+    out += fmt::format("{}{{\"id\": \"v{}\", \"position\": [{}, {}], \"speed\": {}}}", v ? "," : "", v + 1, coord(),
+                       coord(), *rc::gen::inRange(5, 30));
+  return out + "]";
+}
+
 // timed: also `~` and windows (absolute, relative, within) on subterms.
 inline rc::Gen<RandomSpec> gen_random_spec(int max_atoms = 6, bool timed = false) {
   return rc::gen::exec([max_atoms, timed] {
@@ -93,11 +104,7 @@ inline rc::Gen<RandomSpec> gen_random_spec(int max_atoms = 6, bool timed = false
     const int T = *rc::gen::inRange(2, 6);
     const int N = *rc::gen::inRange(3, max_atoms + 1);
     RandomSpec r;
-    r.vehicles = "[";
-    for (int v = 0; v < V; ++v)
-      r.vehicles += fmt::format("{}{{\"id\": \"v{}\", \"position\": [{}, {}], \"speed\": {}}}", v ? "," : "", v + 1,
-                                *rc::gen::inRange(0, 1000), *rc::gen::inRange(0, 1000), *rc::gen::inRange(5, 30));
-    r.vehicles += "]";
+    r.vehicles = gen_vehicles(V, [] { return *rc::gen::inRange(0, 1000); });
     std::vector<std::vector<int>> eligible(T);
     r.tasks = "[";
     for (int t = 0; t < T; ++t) {
