@@ -99,8 +99,11 @@ struct Solution {
 };
 
 // Solves and verifies. Throws InputError for bad input (an unknown method
-// or option, a scenario the spec cannot bind); a method that fails returns
-// result.call == Error with the reason.
+// or option, an invalid scenario), and spec::ParseError or
+// schedule::BindError (std::runtime_error, with the spec's line and
+// column) for a spec that does not parse or bind, as verify and
+// plan_from_orders do; a method that fails returns result.call == Error
+// with the reason.
 Solution solve(const Scenario& s, const SolveSettings& settings = {});
 
 // The registered methods (built-in first, then register_planner's).
