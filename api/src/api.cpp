@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "spaplan/bench/runner.hpp"
 #include "spaplan/mission/mission.hpp"
 #include "spaplan/pipeline/pipeline.hpp"
 #include "spaplan/pipeline/scenario.hpp"
@@ -183,10 +184,6 @@ schedule::Assignment assignment_of(const schedule::Problem& p, const Orders& ord
   return a;
 }
 
-}  // namespace
-
-namespace {
-
 // Timed on `p` itself (its term may be a replan's residual).
 Plan orders_plan(const schedule::Problem& p, const Orders& orders, const std::string& method) {
   const schedule::Assignment a = assignment_of(p, orders);
@@ -265,7 +262,8 @@ void register_heuristic(const std::string& name, const std::string& summary, Heu
 
 double cost_of(CostKind k, const std::vector<double>& completion) { return schedule::cost_of(k, completion); }
 
-double gap(double cost, double lower_bound) { return cost > 0 ? (cost - lower_bound) / cost : 0.0; }
+// The one definition bench, gap reports and the API share.
+double gap(double cost, double lower_bound) { return bench::gap_to(cost, lower_bound); }
 
 std::string plan_json(const Plan& p) { return schedule::write_plan_json(p); }
 

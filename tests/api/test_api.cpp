@@ -153,8 +153,10 @@ TEST_CASE("api: the shipped scenarios load and solve with greedy into verified p
     } catch (const InputError&) {
       // Some folders with XML are parts of an example (its tasks/ subfolder,
       // its cfg and AMASE files), not a set of messages to plan; every JSON
-      // scenario must load.
-      CHECK(std::filesystem::is_directory(path));
+      // scenario and every MessagesToSend folder must load.
+      const std::filesystem::path fp(path);
+      CHECK(std::filesystem::is_directory(fp));
+      CHECK(fp.filename() != "MessagesToSend");
       continue;
     }
     SolveSettings st;
