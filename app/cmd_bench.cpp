@@ -1,13 +1,17 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include <unistd.h>
 
 #include "common.hpp"
+#include "spaplan/bench/convergence.hpp"
 #include "spaplan/bench/external.hpp"
 #include "spaplan/bench/runner.hpp"
+#include "spaplan/render/render.hpp"
 
 namespace spaplan::app {
 
@@ -23,6 +27,7 @@ struct BenchArgs {
   double time_limit = 10;
   std::string objective;
   std::string csv, md, shard;
+  std::string convergence;  // a folder for the convergence table, CSV and charts
   std::vector<std::string> from_csv;
   std::vector<std::string> externals;  // --external [NAME=]CMD
   bool no_header = false;
@@ -45,6 +50,31 @@ void write_output(const std::string& path, const std::string& text) {
     std::cout << text;
   else
     write_file_atomic(path, text);
+}
+
+// `--convergence DIR`: the table of times to within 1%, the trajectories
+// and one chart per family (bench/convergence.hpp).
+void write_convergence(const std::string& dir, const std::vector<bench::Row>& rows, double time_limit) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw mission::InputError("--convergence", fmt::format("cannot create folder {}: {}", dir, ec.message()));
+  const std::filesystem::path d(dir);
+  write_file_atomic((d / "convergence.csv").string(), bench::write_convergence_csv(rows));
+  write_file_atomic((d / "convergence.md").string(), bench::write_convergence_markdown(rows));
+  std::vector<std::string> families;
+  for (const auto& r : rows)
+    if (!r.trajectory.empty() && std::find(families.begin(), families.end(), r.family) == families.end())
+      families.push_back(r.family);
+  for (const auto& f : families) {
+    std::vector<render::ConvergenceSeries> series;
+    for (auto& l : bench::chart_lines(rows, f)) series.push_back({l.name, l.points, l.reference, l.end});
+    render::ConvergenceOptions co;
+    co.t_max = std::max(1.0, time_limit);
+    const std::string name = f.empty() ? "scenarios" : f;
+    write_file_atomic((d / fmt::format("convergence-{}.svg", name)).string(),
+                      render::render_convergence(fmt::format("{}: best plan so far, above the best of the run", name),
+                                                 series, co));
+  }
 }
 
 int run_bench_cmd(const BenchArgs& a, bool grid_given) {
@@ -136,6 +166,7 @@ int run_bench_cmd(const BenchArgs& a, bool grid_given) {
     for (auto& r : sum.rows) r.seconds = 0;
 
   if (!a.csv.empty()) write_output(a.csv, bench::write_csv(sum.rows, !a.no_header));
+  if (!a.convergence.empty()) write_convergence(a.convergence, sum.rows, a.time_limit);
   std::vector<std::string> columns = o.methods;
   for (const auto& e : o.externals) columns.push_back(e.name);
   if (!a.md.empty() || a.csv.empty()) write_output(a.md.empty() ? "-" : a.md, bench::write_markdown(sum.rows, columns));
@@ -175,6 +206,9 @@ void add_bench_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"cumulative", "minmax"}));
   cmd->add_option("--csv", a->csv, "Write one row per instance and method here (- for stdout)");
   cmd->add_option("--md", a->md, "Write the markdown tables here (default: stdout unless --csv is given)");
+  cmd->add_option("--convergence", a->convergence,
+                  "Write the anytime methods' convergence here (a folder): the time to within 1% of the final "
+                  "plan (convergence.md), the new best plans (convergence.csv), one chart per family (SVG)");
   cmd->add_flag("--no-header", a->no_header, "Leave the CSV header out (to append shards)");
   cmd->add_option("--shard", a->shard, "Run only the I-th of N disjoint slices of the instances (I in 1..N)");
   cmd->add_flag("--in-process", a->in_process,

@@ -7,6 +7,7 @@ spaplan_add_library(bench
   src/report.cpp
   src/external.cpp
   src/gap.cpp
+  src/convergence.cpp
 )
 target_link_libraries(spaplan_bench PUBLIC spaplan::schedule PRIVATE spaplan::pipeline fmt::fmt)
 

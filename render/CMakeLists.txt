@@ -6,5 +6,6 @@ spaplan_add_library(render
   src/map.cpp
   src/map_layers.cpp
   src/gantt.cpp
+  src/convergence.cpp
 )
 target_link_libraries(spaplan_render PUBLIC spaplan::schedule PRIVATE fmt::fmt)

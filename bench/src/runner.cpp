@@ -15,6 +15,7 @@
 #include <iostream>
 #include <map>
 #include <new>
+#include <sstream>
 #include <stdexcept>
 
 #include <poll.h>
@@ -130,6 +131,22 @@ std::optional<long long> nodes_of(const nlohmann::json& stats) {
   return std::nullopt;
 }
 
+// The new best plans of an anytime method: (seconds, cost) from
+// `trajectory_seconds` and `trajectory` ([round, cost] pairs), when both
+// are there and agree in length.
+std::vector<std::pair<double, double>> trajectory_of(const nlohmann::json& stats) {
+  std::vector<std::pair<double, double>> out;
+  auto t = stats.find("trajectory_seconds");
+  auto c = stats.find("trajectory");
+  if (t == stats.end() || c == stats.end() || !t->is_array() || !c->is_array() || t->size() != c->size()) return out;
+  for (std::size_t i = 0; i < t->size(); ++i) {
+    const auto& pair = (*c)[i];
+    if (!(*t)[i].is_number() || !pair.is_array() || pair.size() != 2 || !pair[1].is_number()) return {};
+    out.push_back({(*t)[i].get<double>(), pair[1].get<double>()});
+  }
+  return out;
+}
+
 // What one solve produced: its row, and the loud reports it calls for.
 struct Outcome {
   Row row;
@@ -180,6 +197,7 @@ Outcome solve_here(const schedule::Problem& problem, const Row& base, const Benc
       r.cost = plan.cost;
       if (std::isfinite(plan.lower_bound)) r.lower_bound = plan.lower_bound;  // else none proven
       r.nodes = nodes_of(plan.stats);
+      r.trajectory = trajectory_of(plan.stats);
     }
   } else if (res.ok() && res.status != schedule::Status::Infeasible &&
              res.lower_bound > 0 && std::isfinite(res.lower_bound)) {
@@ -224,6 +242,10 @@ Outcome solve_isolated(const schedule::Problem& problem, const Row& base, const 
     }
     write_all(fds[1], "R " + detail::format_row(out.row, true));
     write_all(fds[1], fmt::format("V {}\n", out.verify_failures));
+    // The trajectory (not a CSV column): "T s c s c ...".
+    std::string traj = "T";
+    for (const auto& [t, c] : out.row.trajectory) traj += fmt::format(" {} {}", t, c);
+    write_all(fds[1], traj + "\n");
     write_all(fds[1], out.report);
     ::close(fds[1]);
     ::_exit(0);  // no atexit handlers, no stdio flush: those belong to the parent
@@ -286,7 +308,15 @@ Outcome solve_isolated(const schedule::Problem& problem, const Row& base, const 
   auto rows = read_csv(data.substr(2, eol - 1), "solve process");
   if (rows.size() == 1) out.row = rows.front();
   out.verify_failures = std::atoi(data.c_str() + eol + 3);
-  out.report = data.substr(eol2 + 1);
+  std::size_t rest = eol2 + 1;
+  if (data.compare(rest, 1, "T") == 0) {
+    const auto eol3 = data.find('\n', rest);
+    std::istringstream in(data.substr(rest + 1, eol3 == std::string::npos ? std::string::npos : eol3 - rest - 1));
+    double t = 0, c = 0;
+    while (in >> t >> c) out.row.trajectory.push_back({t, c});
+    rest = eol3 == std::string::npos ? data.size() : eol3 + 1;
+  }
+  out.report = data.substr(rest);
   return out;
 }
 

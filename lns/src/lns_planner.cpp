@@ -1,5 +1,6 @@
 // `--method lns`: the greedy dive's plan, improved by improve().
 #include <algorithm>
+#include <cmath>
 
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/lns/lns.hpp"
@@ -9,6 +10,14 @@ namespace spaplan::lns {
 namespace {
 constexpr long long kStagnation = 5000;
 }  // namespace
+
+double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction) {
+  if (t.empty()) return 0;
+  const double final_cost = t.back().cost;
+  for (const TrajectoryPoint& x : t)
+    if (x.cost <= final_cost * (1 + fraction) + 1e-9 * std::max(1.0, std::abs(final_cost))) return x.seconds;
+  return t.back().seconds;
+}
 
 schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                         const schedule::Termination& stop) {
@@ -36,6 +45,8 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   } else {
     lo.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
   }
+  if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
+  if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;
   // A dive the stop cut short keeps its status; its plan is still improved
   // only if time is left (improve polls the same stop).
   lo.lower_bound = start.lower_bound;
@@ -46,11 +57,22 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   // The plan meets a proven bound: that is a proof, whatever stopped what.
   if (r.met_bound) status = schedule::Status::Optimal;
 
+  // The new best plans: by round and cost (the same on every run), and the
+  // wall-clock time of each (not: --deterministic drops it).
+  nlohmann::json rounds = nlohmann::json::array(), when = nlohmann::json::array();
+  for (const TrajectoryPoint& t : r.stats.trajectory) {
+    rounds.push_back({t.round, t.cost});
+    when.push_back(t.seconds);
+  }
   const nlohmann::json stats = {{"iterations", r.stats.iterations}, {"improved", r.stats.improved},
                                 {"accepted", r.stats.accepted},     {"untimed", r.stats.untimed},
                                 {"start_cost", r.stats.start_cost}, {"seconds_to_best", r.stats.seconds_to_best},
                                 {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound},
-                                {"met_bound", r.met_bound}};
+                                {"met_bound", r.met_bound},         {"exact_repairs", r.stats.exact},
+                                {"exact_complete", r.stats.exact_complete}, {"exact_better", r.stats.exact_better},
+                                {"exact_timed", r.stats.exact_timed}, {"trajectory", rounds},
+                                {"trajectory_seconds", when},
+                                {"seconds_to_1pct", seconds_to_within(r.stats.trajectory, 0.01)}};
   // The dive's bound is the tree search's root bound: proven, whatever the
   // improvement does; `optimal` only where the plan meets it.
   return schedule::result_of_assignment(p, r.best, "lns", status, start.lower_bound, stats, o.loiter);
@@ -66,6 +88,10 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
   s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
                        "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan)"});
+  s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
+                       "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
+  s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",
+                       "lns: 1: the greedy repair estimates with the waits of the last timing (0: travel and task time)"});
   using schedule::StatKind;
   s.stats = {{"iterations", StatKind::Count, "lns: rounds run"},
              {"improved", StatKind::Count, "lns: rounds that found a new best plan"},
@@ -75,7 +101,14 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
              {"seconds_to_best", StatKind::Seconds, "time to the best plan"},
              {"dive_nodes", StatKind::Count, "lns: nodes of the greedy dive"},
              {"root_bound", StatKind::Number, "the lower bound at the root"},
-             {"met_bound", StatKind::Flag, "lns: the plan costs the root bound, so it is optimal"}};
+             {"met_bound", StatKind::Flag, "lns: the plan costs the root bound, so it is optimal"},
+             {"exact_repairs", StatKind::Count, "lns: rounds repaired exactly (the best re-insertion of a small freed set)"},
+             {"exact_complete", StatKind::Count, "lns: exact repair searches that ended within their budget"},
+             {"exact_better", StatKind::Count, "lns: exact repairs that beat the greedy repair of the same freed set"},
+             {"exact_timed", StatKind::Count, "lns: candidates the exact repairs timed"},
+             {"trajectory", StatKind::List, "lns: [round, cost] of the starting plan and of every new best plan"},
+             {"trajectory_seconds", StatKind::Seconds, "lns: when each entry of trajectory was found (list)"},
+             {"seconds_to_1pct", StatKind::Seconds, "lns: time to the first plan within 1% of the final one"}};
   return s;
 }
 

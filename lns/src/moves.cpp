@@ -99,9 +99,8 @@ std::vector<int> operand(const Solution& s, const TermIndex& ti, Rng& rng) {
   return out;
 }
 
-// Another branch of a `+` that runs: its atoms out (and unselected), the new
-// branch's atoms selected, to be inserted.
-std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
+// A running `+` chosen with rng, and the kid that runs.
+std::pair<const NodeSpan*, int> running_alternative(const Solution& s, const TermIndex& ti, Rng& rng) {
   std::vector<const NodeSpan*> running;
   for (const NodeSpan& n : ti.alts())
     for (int a = n.lo; a < n.hi; ++a)
@@ -109,7 +108,7 @@ std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
         running.push_back(&n);
         break;
       }
-  if (running.empty()) return {};
+  if (running.empty()) return {nullptr, 0};
   const NodeSpan& n = *running[static_cast<std::size_t>(rng.below(static_cast<int>(running.size())))];
   const int kids = static_cast<int>(n.kid_lo.size()) - 1;
   int current = 0;
@@ -117,13 +116,27 @@ std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
                                         s.selected.begin() + n.kid_lo[static_cast<std::size_t>(current) + 1],
                                         [](char c) { return c != 0; }))
     ++current;
-  int k = rng.below(kids - 1);
-  if (k >= current) ++k;
+  return {&n, current};
+}
+
+void unselect(Solution& s, const NodeSpan& n) {
   std::vector<int> out_atoms;
   for (int a = n.lo; a < n.hi; ++a)
     if (s.selected[static_cast<std::size_t>(a)]) out_atoms.push_back(a);
   take_out(s, out_atoms);
   for (int a : out_atoms) s.selected[static_cast<std::size_t>(a)] = 0;
+}
+
+// Another branch of a `+` that runs: its atoms out (and unselected), the new
+// branch's atoms selected, to be inserted.
+std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
+  const auto [np, current] = running_alternative(s, ti, rng);
+  if (!np) return {};
+  const NodeSpan& n = *np;
+  const int kids = static_cast<int>(n.kid_lo.size()) - 1;
+  int k = rng.below(kids - 1);
+  if (k >= current) ++k;
+  unselect(s, n);
   ti.select_under(n.term->kids[static_cast<std::size_t>(k)], s.selected, rng);
   std::vector<int> in;
   for (int a = n.kid_lo[static_cast<std::size_t>(k)]; a < n.kid_lo[static_cast<std::size_t>(k) + 1]; ++a)
@@ -132,6 +145,13 @@ std::vector<int> alternative(Solution& s, const TermIndex& ti, Rng& rng) {
 }
 
 }  // namespace
+
+const NodeSpan* free_alternative(Solution& s, const TermIndex& ti, Rng& rng) {
+  const auto [np, current] = running_alternative(s, ti, rng);
+  (void)current;
+  if (np) unselect(s, *np);
+  return np;
+}
 
 std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti, Legs& legs, Rng& rng) {
   std::vector<int> out;
@@ -155,13 +175,15 @@ std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti
 
 namespace {
 
-// The cheapest and second-cheapest added time of an atom on one vehicle,
-// over the positions its order constraints allow and the task's options.
+// The cheapest and second-cheapest estimated cost of an atom on one
+// vehicle, over the positions its order constraints allow and the task's
+// options.
 struct Slot {
   double best = kInf, second = kInf;
   int pos = -1, option = 0;
   double rank = 0;   // the rank it takes there
-  double delta = 0;  // the added time at the best place, without noise
+  double delta = 0;  // the estimated growth of the vehicle's completion there, without noise
+  double start = 0;  // the estimated start there
 };
 
 // Noise on the estimates (Ropke and Pisinger's noised insertion): without
@@ -187,8 +209,91 @@ double inside(double lo, double hi) {
   return lo + (hi - lo) / 2;
 }
 
+// The estimated times of one vehicle while the repair goes on: each placed
+// atom starts when the plan's last timing started it, or later if its
+// vehicle now arrives later; the waits in front of the atoms absorb a delay
+// (docs/algorithms.md, "insertion estimate"). An estimate only: the plan is
+// timed exactly after the repair.
+struct Timeline {
+  std::vector<double> start, end;
+  std::vector<double> waits_from;  // [j]: the waits at positions j and after; size len + 1
+  double completion = 0;           // 0 for a vehicle that flies nothing
+};
+
+class Times {
+ public:
+  // waits false: no starts known, so no waits (the estimate by travel and
+  // task time alone).
+  Times(const schedule::Problem& p, const Solution& s, Legs& legs, bool waits) : p_(p), s_(s), legs_(legs) {
+    if (waits) t_ = s.start;
+    t_.resize(s.selected.size(), std::numeric_limits<double>::quiet_NaN());
+    for (int v = 0; v < static_cast<int>(s.seq.size()); ++v) tl_.push_back(build(v));
+  }
+  const Timeline& of(int v) const { return tl_[static_cast<std::size_t>(v)]; }
+  double start_of(int atom) const { return t_[static_cast<std::size_t>(atom)]; }
+  // After an insertion on v: the atom starts at `at`, the ones after it on
+  // v as late as their new arrival asks.
+  void placed(int v, int atom, double at) {
+    t_[static_cast<std::size_t>(atom)] = at;
+    tl_[static_cast<std::size_t>(v)] = build(v);
+  }
+  // An objective of one synchronized start moved: the others start with it.
+  void delay(int v, int atom, double at) {
+    if (!(t_[static_cast<std::size_t>(atom)] < at)) return;
+    t_[static_cast<std::size_t>(atom)] = at;
+    tl_[static_cast<std::size_t>(v)] = build(v);
+  }
+
+ private:
+  Timeline build(int v) {
+    Timeline tl;
+    const auto& r = s_.seq[static_cast<std::size_t>(v)];
+    double ready = p_.m().vehicle(v).start_time;
+    int pa = -1, po = 0;
+    std::vector<double> wait;
+    for (const auto& st : r) {
+      const double arrive = ready + legs_.time(v, pa, po, st.atom, st.option);
+      double& t = t_[static_cast<std::size_t>(st.atom)];
+      t = std::isfinite(t) ? std::max(t, arrive) : arrive;
+      wait.push_back(t - arrive);
+      tl.start.push_back(t);
+      ready = t + legs_.choice(st.atom, v, st.option).duration;
+      tl.end.push_back(ready);
+      pa = st.atom;
+      po = st.option;
+    }
+    tl.waits_from.assign(r.size() + 1, 0);
+    for (std::size_t j = r.size(); j-- > 0;) tl.waits_from[j] = tl.waits_from[j + 1] + wait[j];
+    tl.completion = r.empty() ? 0 : ready;
+    return tl;
+  }
+  const schedule::Problem& p_;
+  const Solution& s_;
+  Legs& legs_;
+  std::vector<double> t_;  // by atom
+  std::vector<Timeline> tl_;
+};
+
+// The earliest an atom can start by the term, estimated from the placed
+// atoms' times: after every one that must end before it, with the
+// objectives of its synchronized start.
+double release_of(int x, const Solution& s, const TermIndex& ti, const Times& times, Legs& legs, bool completion) {
+  double r = 0;
+  for (std::size_t v = 0; v < s.seq.size(); ++v)
+    for (const auto& st : s.seq[v]) {
+      const double t = times.start_of(st.atom);
+      if (!std::isfinite(t)) continue;
+      if (ti.must_end_before(st.atom, x, completion))
+        r = std::max(r, t + legs.choice(st.atom, static_cast<int>(v), st.option).duration);
+      else if (ti.joint(x) >= 0 && ti.joint(st.atom) == ti.joint(x))
+        r = std::max(r, t);
+    }
+  return r;
+}
+
 Slot best_slot(int atom, int v, const Window& w, const Solution& s, const std::vector<double>& rank,
-               const TermIndex& ti, Legs& legs, const Noise& noise) {
+               const TermIndex& ti, Legs& legs, const Noise& noise, const Timeline& tl, double release,
+               double start_time) {
   Slot out;
   const auto& r = s.seq[static_cast<std::size_t>(v)];
   const int len = static_cast<int>(r.size());
@@ -211,17 +316,31 @@ Slot best_slot(int atom, int v, const Window& w, const Solution& s, const std::v
     }
     const int pa = pos > 0 ? r[static_cast<std::size_t>(pos) - 1].atom : -1;
     const int po = pos > 0 ? r[static_cast<std::size_t>(pos) - 1].option : 0;
+    const double ready = pos > 0 ? tl.end[static_cast<std::size_t>(pos) - 1] : start_time;
     for (const Choice& c : legs.choices(atom)) {
       if (c.vehicle != v) continue;
-      double d = legs.time(v, pa, po, atom, c.option) + c.duration;
+      // The added travel and task time (what breaks ties), and how much
+      // later the vehicle ends: the atom waits for its release, the next
+      // atom is pushed back by what its wait and the later waits do not
+      // absorb.
+      const double in = legs.time(v, pa, po, atom, c.option);
+      double d = in + c.duration;
+      const double sx = std::max(ready + in, release);
+      double grow = 0;
       if (pos < len) {
         const auto& nx = r[static_cast<std::size_t>(pos)];
-        d += legs.time(v, atom, c.option, nx.atom, nx.option) - legs.time(v, pa, po, nx.atom, nx.option);
+        const double out_leg = legs.time(v, atom, c.option, nx.atom, nx.option);
+        d += out_leg - legs.time(v, pa, po, nx.atom, nx.option);
+        const double push = sx + c.duration + out_leg - tl.start[static_cast<std::size_t>(pos)];
+        grow = std::max(0.0, push - tl.waits_from[static_cast<std::size_t>(pos) + 1]);
+      } else {
+        grow = std::max(0.0, sx + c.duration - tl.completion);
       }
-      const double k = d + noise();
+      const double value = grow + 1e-3 * d;
+      const double k = value + noise();
       if (k < out.best) {
         out.second = out.best;
-        out = {k, out.second, pos, c.option, at, d};
+        out = {k, out.second, pos, c.option, at, grow, sx};
       } else if (k < out.second) {
         out.second = k;
       }
@@ -247,11 +366,14 @@ bool narrow(Window& w, int atom, int y, double ry, const TermIndex& ti) {
 }  // namespace
 
 bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& s, const TermIndex& ti, Legs& legs,
-                  std::vector<double> rank, Rng* noisy) {
+                  std::vector<double> rank, Rng* noisy, bool waits) {
   const int V = static_cast<int>(s.seq.size());
   const bool minmax = p.cost == mission::CostKind::Minmax;
+  const bool completion = p.dot == mission::DotSemantics::Completion;
+  Times times(p, s, legs, waits);
+  // The estimated completion of each vehicle.
   std::vector<double> est(static_cast<std::size_t>(V));
-  for (int v = 0; v < V; ++v) est[static_cast<std::size_t>(v)] = legs.route(v, s.seq[static_cast<std::size_t>(v)]);
+  for (int v = 0; v < V; ++v) est[static_cast<std::size_t>(v)] = times.of(v).completion;
   // Noise of up to a tenth of the mean time per objective.
   Noise noise;
   if (noisy) {
@@ -267,18 +389,22 @@ bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& 
       for (const auto& q : s.seq)
         for (const auto& st : q) narrow(win[i], atoms[i], st.atom, rank[static_cast<std::size_t>(st.atom)], ti);
   }
+  std::vector<double> release(atoms.size());
+  if (waits)
+    for (std::size_t i = 0; i < atoms.size(); ++i) release[i] = release_of(atoms[i], s, ti, times, legs, completion);
   // slots[i][v]: atom i's best places on vehicle v (recomputed for v when v
-  // changes, for every vehicle when the atom's window narrows).
+  // changes, for every vehicle when the atom's window or release changes).
   std::vector<std::vector<Slot>> slots(atoms.size(), std::vector<Slot>(static_cast<std::size_t>(V)));
   auto refresh = [&](std::size_t i, int v) {
-    slots[i][static_cast<std::size_t>(v)] = best_slot(atoms[i], v, win[i], s, rank, ti, legs, noise);
+    slots[i][static_cast<std::size_t>(v)] = best_slot(atoms[i], v, win[i], s, rank, ti, legs, noise, times.of(v),
+                                                      release[i], p.m().vehicle(v).start_time);
   };
   for (std::size_t i = 0; i < atoms.size(); ++i)
     for (int v : p.atoms[static_cast<std::size_t>(atoms[i])].vehicles) refresh(i, v);
   while (!atoms.empty()) {
     const double top = *std::max_element(est.begin(), est.end());
-    // The estimated objective after adding d to vehicle v: the sum grows by
-    // d; the largest route is what minmax sees, d breaking ties.
+    // The estimated objective after v ends d later: the sum grows by d;
+    // the latest completion is what minmax sees, d breaking ties.
     auto key = [&](int v, double d) { return minmax ? std::max(top, est[static_cast<std::size_t>(v)] + d) + 1e-3 * d : d; };
     std::size_t pick = 0;
     int pick_v = -1;
@@ -312,17 +438,35 @@ bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& 
     auto& r = s.seq[static_cast<std::size_t>(pick_v)];
     r.insert(r.begin() + sl.pos, schedule::Step{atom, sl.option});
     if (!rank.empty()) rank[static_cast<std::size_t>(atom)] = sl.rank;
-    est[static_cast<std::size_t>(pick_v)] += sl.delta;
+    times.placed(pick_v, atom, sl.start);
+    std::vector<char> moved(static_cast<std::size_t>(V), 0);
+    moved[static_cast<std::size_t>(pick_v)] = 1;
+    // The objectives of its synchronized start start with it.
+    if (waits && ti.joint(atom) >= 0)
+      for (int u = 0; u < V; ++u)
+        for (const auto& st : s.seq[static_cast<std::size_t>(u)])
+          if (u != pick_v && ti.joint(st.atom) == ti.joint(atom) && times.start_of(st.atom) < sl.start) {
+            times.delay(u, st.atom, sl.start);
+            moved[static_cast<std::size_t>(u)] = 1;
+          }
+    for (int v = 0; v < V; ++v) est[static_cast<std::size_t>(v)] = times.of(v).completion;
     atoms.erase(atoms.begin() + static_cast<std::ptrdiff_t>(pick));
     slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(pick));
     win.erase(win.begin() + static_cast<std::ptrdiff_t>(pick));
+    release.erase(release.begin() + static_cast<std::ptrdiff_t>(pick));
+    const double end = sl.start + legs.choice(atom, pick_v, sl.option).duration;
     for (std::size_t i = 0; i < atoms.size(); ++i) {
       const auto& vs = p.atoms[static_cast<std::size_t>(atoms[i])].vehicles;
-      if (!rank.empty() && narrow(win[i], atoms[i], atom, sl.rank, ti)) {
-        for (int v : vs) refresh(i, v);
-      } else if (std::binary_search(vs.begin(), vs.end(), pick_v)) {
-        refresh(i, pick_v);
+      bool all = !rank.empty() && narrow(win[i], atoms[i], atom, sl.rank, ti);
+      double rel = release[i];
+      if (waits && ti.must_end_before(atom, atoms[i], completion)) rel = std::max(rel, end);
+      if (waits && ti.joint(atom) >= 0 && ti.joint(atoms[i]) == ti.joint(atom)) rel = std::max(rel, sl.start);
+      if (rel > release[i]) {
+        release[i] = rel;
+        all = true;
       }
+      for (int v : vs)
+        if (all || moved[static_cast<std::size_t>(v)]) refresh(i, v);
     }
   }
   return true;

@@ -88,15 +88,62 @@ int TermIndex::index(const spec::Term& t, std::vector<std::pair<int, int>>& path
   return id;
 }
 
-bool TermIndex::before(int x, int y) const {
+std::tuple<int, int, int> TermIndex::split(int x, int y) const {
   const auto& px = path_[static_cast<std::size_t>(x)];
   const auto& py = path_[static_cast<std::size_t>(y)];
   std::size_t i = 0;
   while (i < px.size() && i < py.size() && px[i] == py[i]) ++i;
-  if (i >= px.size() || i >= py.size()) return false;
-  const spec::Op op = nodes_[static_cast<std::size_t>(px[i].first)].op;
+  if (i >= px.size() || i >= py.size()) return {-1, 0, 0};
+  return {px[i].first, px[i].second, py[i].second};
+}
+
+bool TermIndex::before(int x, int y) const {
+  const auto [node, kx, ky] = split(x, y);
+  if (node < 0) return false;
+  const spec::Op op = nodes_[static_cast<std::size_t>(node)].op;
   const bool ordered = op == spec::Op::Seq || op == spec::Op::Sync || op == spec::Op::StartAfter;
-  return ordered && px[i].second < py[i].second;
+  return ordered && kx < ky;
+}
+
+bool TermIndex::must_end_before(int x, int y, bool completion) const {
+  const auto [node, kx, ky] = split(x, y);
+  if (node < 0) return false;
+  const spec::Op op = nodes_[static_cast<std::size_t>(node)].op;
+  // `~` is left out: its later operand waits only for the first start of
+  // the earlier one, so one atom of each may be flown in either order.
+  return (op == spec::Op::Sync || (completion && op == spec::Op::Seq)) && kx < ky;
+}
+
+bool TermIndex::selections(const spec::Term& t, std::size_t cap, std::size_t max_atoms,
+                           std::vector<std::vector<int>>& out) {
+  out.clear();
+  if (t.is_atom()) {
+    out.push_back({t.atom});
+    return max_atoms >= 1;
+  }
+  if (t.op == spec::Op::Alt) {
+    for (const auto& k : t.kids) {
+      std::vector<std::vector<int>> sub;
+      if (!selections(k, cap, max_atoms, sub)) return false;
+      out.insert(out.end(), sub.begin(), sub.end());
+      if (out.size() > cap) return false;
+    }
+    return true;
+  }
+  out.push_back({});
+  for (const auto& k : t.kids) {
+    std::vector<std::vector<int>> sub, next;
+    if (!selections(k, cap, max_atoms, sub)) return false;
+    for (const auto& a : out)
+      for (const auto& b : sub) {
+        if (a.size() + b.size() > max_atoms) return false;
+        next.push_back(a);
+        next.back().insert(next.back().end(), b.begin(), b.end());
+        if (next.size() > cap) return false;
+      }
+    out = std::move(next);
+  }
+  return true;
 }
 
 void TermIndex::select_under(const spec::Term& t, std::vector<char>& selected, Rng& rng) const {

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstdint>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
+#include "spaplan/schedule/planner.hpp"
 #include "spaplan/schedule/problem.hpp"
 #include "spaplan/schedule/timing.hpp"
 
@@ -42,6 +44,11 @@ class TermIndex {
   // different operands of a `.`, `S` or `~`, x's first (a vehicle cannot
   // start y after x has started or ended while flying y first).
   bool before(int x, int y) const;
+  // Whether x must end before y starts: different operands of an `S`, or
+  // of a `.` under completion semantics (`completion`), x's first. Then a
+  // vehicle flying y before x has no timing when either has a positive
+  // duration (the exact repair prunes only this, docs/algorithms.md).
+  bool must_end_before(int x, int y, bool completion) const;
   const std::vector<NodeSpan>& alts() const { return alts_; }
   // The `.`, `S` and `~` nodes.
   const std::vector<NodeSpan>& sequences() const { return seqs_; }
@@ -50,9 +57,16 @@ class TermIndex {
   int joint(int atom) const { return joint_[static_cast<std::size_t>(atom)]; }
   // Selects every atom of the subterm, choosing a branch of each `+` with rng.
   void select_under(const spec::Term& t, std::vector<char>& selected, Rng& rng) const;
+  // Every selection of the subterm (one branch of each `+`), as atom lists;
+  // false (out incomplete) past `cap` selections or `max_atoms` atoms in one.
+  static bool selections(const spec::Term& t, std::size_t cap, std::size_t max_atoms,
+                         std::vector<std::vector<int>>& out);
 
  private:
   int index(const spec::Term& t, std::vector<std::pair<int, int>>& path);
+  // The node where the paths to x and y part, with x's and y's kids there
+  // (node -1: one is below the other, or x == y).
+  std::tuple<int, int, int> split(int x, int y) const;
   std::vector<NodeSpan> nodes_;
   std::vector<NodeSpan> alts_, seqs_;
   std::vector<int> joint_;
@@ -113,12 +127,41 @@ enum class Removal { Random, Related, Route, Worst, Operand, Alternative };
 constexpr int kRemovals = 6;
 std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti, Legs& legs, Rng& rng);
 
-// Puts the atoms back (cheapest-insertion with regret, estimated by travel
-// and task time) where the order `rank` (from global_order; empty: none)
+// Puts the atoms back (cheapest-insertion with regret) where the order `rank` (from global_order; empty: none)
 // can be kept: an atom goes between the ranks of the atoms the term puts
 // before and after it, so that vehicles and term still agree on one order;
 // false when an atom fits nowhere. With `noise`, the estimates are noised.
+// With `waits`, the estimate is how much later the vehicle ends, from the
+// plan's last timing: an atom waits for what the term puts before it, and
+// the waits after it absorb a delay (docs/algorithms.md); without, the
+// added travel and task time.
 bool insert_atoms(const schedule::Problem& p, std::vector<int> atoms, Solution& s, const TermIndex& ti, Legs& legs,
-                  std::vector<double> rank, Rng* noise);
+                  std::vector<double> rank, Rng* noise, bool waits);
+
+// The exact repair (docs/algorithms.md, "The exact repair"): the best
+// re-insertion of `atoms` into the kept plan `s` (the other atoms keep their
+// vehicles, options and order on each vehicle): every allowed vehicle,
+// position and option of each, every candidate timed by
+// schedule::earliest_timing. Branch and bound over the atoms in turn; a
+// partial insertion is cut only by a bound that holds for every completion
+// of it (each vehicle's travel and task time, without waits, with the least
+// change each remaining atom can make to it, negative where a leg is longer
+// than a detour), and a position only where no timing exists.
+struct ExactBudget {
+  long long leaves = 200;     // candidates timed at most
+  long long nodes = 200000;   // placements looked at at most
+  const schedule::Termination* stop = nullptr;  // polled between candidates (a time limit, an interrupt)
+};
+struct ExactOutcome {
+  bool found = false;     // a plan cheaper than `incumbent`: s holds it (timed: cost, start)
+  bool complete = false;  // the search ended within its budget: nothing cheaper exists
+  long long timed = 0, nodes = 0;
+};
+ExactOutcome exact_insert(const schedule::Problem& p, const std::vector<int>& atoms, Solution& s, const TermIndex& ti,
+                          Legs& legs, const ExactBudget& budget, double incumbent);
+
+// The atoms of a running `+` (chosen with rng) taken out and unselected;
+// null when no `+` runs. The caller selects a branch again.
+const NodeSpan* free_alternative(Solution& s, const TermIndex& ti, Rng& rng);
 
 }  // namespace spaplan::lns::detail

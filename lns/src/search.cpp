@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "parts.hpp"
 #include "spaplan/lns/lns.hpp"
@@ -14,48 +16,166 @@ namespace {
 
 using detail::Removal;
 
+// The operators: the six removals repaired greedily, then two repaired
+// exactly (a small removal; a running `+` with every branch tried).
+constexpr int kExactOp = detail::kRemovals, kExactAltOp = detail::kRemovals + 1;
+constexpr int kOps = detail::kRemovals + 2;
+
 // Ropke and Pisinger's scores: a new best, better than the current, accepted.
 constexpr double kScoreBest = 33, kScoreBetter = 9, kScoreAccepted = 13;
 constexpr int kSegment = 100;         // rounds between weight updates
 constexpr double kReaction = 0.2;     // how far a weight moves to its segment's score
 constexpr double kMinWeight = 0.05;
 constexpr double kDeviation = 0.03;   // record-to-record: accepted up to 3% above the best, shrinking to 0
+constexpr std::size_t kMaxBranchSelections = 8;  // the exact `+` repair: selections tried at most
 
 double same(double a) { return 1e-9 * std::max(1.0, std::abs(a)); }
 
 struct Weights {
-  std::array<double, detail::kRemovals> w{}, score{};
-  std::array<int, detail::kRemovals> uses{};
+  std::array<double, kOps> w{}, score{};
+  std::array<int, kOps> uses{};
+  // Timings the rounds of each operator ran (a greedy round times one plan,
+  // an exact one every candidate it looks at): the work a round costs,
+  // counted rather than clocked so that a run stays deterministic.
+  std::array<double, kOps> work{};
 
   int pick(detail::Rng& rng) const {
     double total = 0;
     for (double x : w) total += x;
     double r = rng.unit() * total;
-    for (int i = 0; i < detail::kRemovals; ++i) {
+    for (int i = 0; i < kOps; ++i) {
       if (w[static_cast<std::size_t>(i)] <= 0) continue;
       if (r < w[static_cast<std::size_t>(i)]) return i;
       r -= w[static_cast<std::size_t>(i)];
     }
-    for (int i = detail::kRemovals - 1; i >= 0; --i)
+    for (int i = kOps - 1; i >= 0; --i)
       if (w[static_cast<std::size_t>(i)] > 0) return i;
     return 0;
   }
   void update() {
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (w[i] <= 0 || uses[i] == 0) continue;
-      w[i] = std::max(kMinWeight, (1 - kReaction) * w[i] + kReaction * score[i] / uses[i]);
+      // The score per round, divided by the square root of the timings per
+      // round: an operator that costs many timings must earn more per round.
+      const double per_round = score[i] / uses[i];
+      const double cost = std::sqrt(std::max(1.0, work[i] / uses[i]));
+      w[i] = std::max(kMinWeight, (1 - kReaction) * w[i] + kReaction * per_round / cost);
       score[i] = 0;
       uses[i] = 0;
+      work[i] = 0;
     }
   }
 };
 
 // How many objectives a round removes: between 2 and a quarter of the plan
-// (at most 60), uniformly.
+// (at most 60), uniformly; for an exact repair, between 2 and its size.
 int removal_size(int placed, detail::Rng& rng) {
   const int hi = std::max(1, std::min(60, std::max(4, placed / 4)));
   const int lo = std::min(2, hi);
   return lo + rng.below(hi - lo + 1);
+}
+int exact_removal_size(int exact, detail::Rng& rng) {
+  const int lo = std::min(2, exact);
+  return lo + rng.below(exact - lo + 1);
+}
+
+// What a round works with.
+struct Ctx {
+  const schedule::Problem& p;
+  const detail::TermIndex& ti;
+  detail::Legs& legs;
+  detail::Rng& rng;
+  const LnsOptions& o;
+  LnsStats& st;
+  const schedule::Termination& stop;
+};
+
+// How a repair ended: nothing to repair, a plan without a timing, or a
+// timed plan (its cost and starts set).
+enum class Repaired { None, Untimed, Timed };
+
+Repaired timed(const schedule::Problem& p, detail::Solution& s) {
+  const schedule::Timing t = schedule::earliest_timing(p, schedule::Assignment{s.seq});
+  if (!t.feasible) return Repaired::Untimed;
+  s.cost = t.cost;
+  s.start = t.start;
+  return Repaired::Timed;
+}
+
+// A removal, then the greedy insertion with regret (noised half the time).
+Repaired greedy_round(Ctx& c, int op, int placed, const std::vector<double>& rank, detail::Solution& cand) {
+  auto moved = detail::remove_atoms(static_cast<Removal>(op), removal_size(placed, c.rng), cand, c.ti, c.legs, c.rng);
+  detail::Rng* noise = c.rng.below(2) == 0 ? &c.rng : nullptr;
+  if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, noise, c.o.waits)) return Repaired::None;
+  return timed(c.p, cand);
+}
+
+
+// A small removal (random, related, a route run or the worst), repaired
+// greedily and then exactly with the greedy plan's cost to beat.
+Repaired exact_round(Ctx& c, const std::vector<double>& rank, detail::Solution& cand) {
+  const auto kind = static_cast<Removal>(c.rng.below(4));
+  auto moved = detail::remove_atoms(kind, exact_removal_size(c.o.exact_size, c.rng), cand, c.ti, c.legs, c.rng);
+  if (moved.empty()) return Repaired::None;
+  ++c.st.exact;
+  detail::Solution greedy = cand;
+  Repaired g = Repaired::Untimed;
+  if (detail::insert_atoms(c.p, moved, greedy, c.ti, c.legs, rank, nullptr, c.o.waits)) g = timed(c.p, greedy);
+  const double incumbent = g == Repaired::Timed ? greedy.cost : std::numeric_limits<double>::infinity();
+  const auto e = detail::exact_insert(c.p, moved, cand, c.ti, c.legs, {c.o.exact_leaves, 200000, &c.stop}, incumbent);
+  c.st.exact_complete += e.complete;
+  c.st.exact_timed += e.timed;
+  if (e.found) {
+    c.st.exact_better += g == Repaired::Timed;
+    return Repaired::Timed;
+  }
+  if (g == Repaired::Timed) cand = std::move(greedy);
+  return g;
+}
+
+// A running `+` taken out, and the best of every selection under it
+// (nested `+` every way), each re-inserted exactly; when one has more
+// objectives than the exact size (or there are too many), a random branch
+// repaired greedily.
+Repaired exact_alternative_round(Ctx& c, const std::vector<double>& rank, detail::Solution& cand) {
+  const detail::NodeSpan* n = detail::free_alternative(cand, c.ti, c.rng);
+  if (!n) return Repaired::None;
+  std::vector<std::vector<int>> sels;
+  if (!detail::TermIndex::selections(*n->term, kMaxBranchSelections, static_cast<std::size_t>(c.o.exact_size), sels)) {
+    c.ti.select_under(*n->term, cand.selected, c.rng);
+    std::vector<int> in;
+    for (int a = n->lo; a < n->hi; ++a)
+      if (cand.selected[static_cast<std::size_t>(a)]) in.push_back(a);
+    if (!detail::insert_atoms(c.p, std::move(in), cand, c.ti, c.legs, rank, nullptr, c.o.waits)) return Repaired::None;
+    return timed(c.p, cand);
+  }
+  ++c.st.exact;
+  std::optional<detail::Solution> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  // One budget of timings for all the selections together; complete when
+  // every selection's search ended within it.
+  long long left = c.o.exact_leaves;
+  bool complete = true;
+  for (const auto& sel : sels) {
+    if (left <= 0) {
+      complete = false;
+      break;
+    }
+    detail::Solution trial = cand;
+    for (int a : sel) trial.selected[static_cast<std::size_t>(a)] = 1;
+    const auto e = detail::exact_insert(c.p, sel, trial, c.ti, c.legs, {left, 200000, &c.stop}, best_cost);
+    left -= e.timed;
+    c.st.exact_timed += e.timed;
+    complete = complete && e.complete;
+    if (e.found) {
+      best_cost = trial.cost;
+      best = std::move(trial);
+    }
+  }
+  c.st.exact_complete += complete;
+  if (!best) return Repaired::Untimed;
+  cand = std::move(*best);
+  return Repaired::Timed;
 }
 
 }  // namespace
@@ -68,10 +188,12 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   res.cost = t0.cost;
   res.stats.start_cost = t0.cost;
   if (!t0.feasible) return res;  // nothing to improve from (the caller's plan is checked elsewhere)
+  res.stats.trajectory.push_back({stop.elapsed(), 0, t0.cost});
 
   detail::TermIndex ti(p.term, p.atom_count());
   detail::Legs legs(p);
   detail::Rng rng(o.seed);
+  Ctx ctx{p, ti, legs, rng, o, res.stats, stop};
   detail::Solution cur;
   cur.seq = start.sequences;
   cur.selected.assign(static_cast<std::size_t>(p.atom_count()), 0);
@@ -92,7 +214,9 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   wt.w.fill(1);
   if (ti.alts().empty()) wt.w[static_cast<std::size_t>(Removal::Alternative)] = 0;
   if (ti.sequences().empty()) wt.w[static_cast<std::size_t>(Removal::Operand)] = 0;
-  const bool timed = stop.time_left().has_value();
+  if (o.exact_size <= 0) wt.w[kExactOp] = 0;
+  if (o.exact_size <= 0 || ti.alts().empty()) wt.w[kExactAltOp] = 0;
+  const bool timed_run = stop.time_left().has_value();
   // The order insertions keep, from the current plan (recomputed when it changes).
   std::vector<double> rank;
   bool rank_fresh = false;
@@ -116,44 +240,41 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       rank_fresh = true;
     }
     detail::Solution cand = cur;
-    auto moved = detail::remove_atoms(static_cast<Removal>(op), removal_size(placed, rng), cand, ti, legs, rng);
-    // Half the repairs noised.
-    detail::Rng* noise = rng.below(2) == 0 ? &rng : nullptr;
-    if (!moved.empty() && detail::insert_atoms(p, std::move(moved), cand, ti, legs, rank, noise)) {
-      const schedule::Timing t = schedule::earliest_timing(p, schedule::Assignment{cand.seq});
-      if (!t.feasible) {
-        ++res.stats.untimed;
-      } else {
-        cand.cost = t.cost;
-        cand.start = t.start;
-        // How far along the run is: rounds, rounds since the last new best
-        // (the threshold widens again after one), or time.
-        double progress = static_cast<double>(it) / static_cast<double>(o.iterations);
-        if (o.stagnation > 0)
-          progress = std::max(progress, static_cast<double>(it - last_best) / static_cast<double>(o.stagnation));
-        if (timed) {
-          const double used = stop.elapsed();
-          progress = std::max(progress, used / (used + stop.time_left().value_or(0) + 1e-9));
-        }
-        double score = 0;
-        if (cand.cost < best.cost - same(best.cost)) {
-          score = kScoreBest;
-          best = cand;
-          ++res.stats.improved;
-          res.stats.seconds_to_best = stop.elapsed();
-          last_best = it;
-        } else if (cand.cost < cur.cost - same(cur.cost)) {
-          score = kScoreBetter;
-        } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {
-          score = kScoreAccepted;
-        }
-        if (score > 0) {
-          cur = std::move(cand);
-          placed = placed_in(cur);
-          rank_fresh = false;
-          ++res.stats.accepted;
-          wt.score[static_cast<std::size_t>(op)] += score;
-        }
+    const long long timed_before = res.stats.exact_timed;
+    const Repaired r = op == kExactOp      ? exact_round(ctx, rank, cand)
+                       : op == kExactAltOp ? exact_alternative_round(ctx, rank, cand)
+                                           : greedy_round(ctx, op, placed, rank, cand);
+    wt.work[static_cast<std::size_t>(op)] += 1 + static_cast<double>(res.stats.exact_timed - timed_before);
+    if (r == Repaired::Untimed) ++res.stats.untimed;
+    if (r == Repaired::Timed) {
+      // How far along the run is: rounds, rounds since the last new best
+      // (the threshold widens again after one), or time.
+      double progress = static_cast<double>(it) / static_cast<double>(o.iterations);
+      if (o.stagnation > 0)
+        progress = std::max(progress, static_cast<double>(it - last_best) / static_cast<double>(o.stagnation));
+      if (timed_run) {
+        const double used = stop.elapsed();
+        progress = std::max(progress, used / (used + stop.time_left().value_or(0) + 1e-9));
+      }
+      double score = 0;
+      if (cand.cost < best.cost - same(best.cost)) {
+        score = kScoreBest;
+        best = cand;
+        ++res.stats.improved;
+        res.stats.seconds_to_best = stop.elapsed();
+        res.stats.trajectory.push_back({res.stats.seconds_to_best, it + 1, cand.cost});
+        last_best = it;
+      } else if (cand.cost < cur.cost - same(cur.cost)) {
+        score = kScoreBetter;
+      } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {
+        score = kScoreAccepted;
+      }
+      if (score > 0) {
+        cur = std::move(cand);
+        placed = placed_in(cur);
+        rank_fresh = false;
+        ++res.stats.accepted;
+        wt.score[static_cast<std::size_t>(op)] += score;
       }
     }
     if ((it + 1) % kSegment == 0) wt.update();

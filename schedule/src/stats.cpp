@@ -1,5 +1,7 @@
 #include "spaplan/schedule/stats.hpp"
 
+#include <algorithm>
+
 namespace spaplan::schedule {
 
 const char* to_string(StatKind k) {
@@ -33,8 +35,11 @@ const StatSpec* find_stat(const std::vector<StatSpec>& specs, const std::string&
 bool stat_matches(const StatSpec& spec, const nlohmann::json& v) {
   switch (spec.kind) {
     case StatKind::Count: return v.is_number_integer();
-    case StatKind::Number:
-    case StatKind::Seconds: return v.is_number() || v.is_null();  // null: a non-finite figure
+    case StatKind::Number: return v.is_number() || v.is_null();  // null: a non-finite figure
+    case StatKind::Seconds:
+      // Or a list of them (the times of a trajectory).
+      if (v.is_array()) return std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); });
+      return v.is_number() || v.is_null();
     case StatKind::Text: return v.is_string();
     case StatKind::Flag: return v.is_boolean();
     case StatKind::List: return v.is_array();

@@ -10,6 +10,7 @@
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/lns/lns.hpp"
 #include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/schedule/stats.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/testing/instances.hpp"
 #include "spaplan/testing/random_specs.hpp"
@@ -19,10 +20,13 @@ using schedule::Status;
 
 namespace {
 
-schedule::SolveResult run_lns(const schedule::Problem& p, long long iterations, long long seed = 1) {
+schedule::SolveResult run_lns(const schedule::Problem& p, long long iterations, long long seed = 1,
+                              long long exact = -1, long long waits = -1) {
   schedule::SolveOptions o;
   o.values.set("lns_iterations", iterations);
   o.values.set("seed", seed);
+  if (exact >= 0) o.values.set("lns_exact", exact);
+  if (waits >= 0) o.values.set("lns_waits", waits);
   lns::LnsPlanner planner;
   return planner.solve(p, o, schedule::Termination());
 }
@@ -83,8 +87,11 @@ TEST_CASE("lns: the same seed and budget give the same plan") {
     REQUIRE(a.plan);
     REQUIRE(b.plan);
     auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
-    ja["stats"].erase("seconds_to_best");
-    jb["stats"].erase("seconds_to_best");
+    // Every wall-clock stat out (as --deterministic does), the rest equal.
+    for (const char* k : {"seconds_to_best", "trajectory_seconds", "seconds_to_1pct"}) {
+      ja["stats"].erase(k);
+      jb["stats"].erase(k);
+    }
     CHECK(ja == jb);
     CHECK(schedule::verify(in.problem, *a.plan).empty());
   }
@@ -132,4 +139,81 @@ TEST_CASE("lns: finds the enumerate optimum on most small instances") {
   WARN("lns found the optimum on " << found << " of " << cases << " instances");
   CHECK(cases >= 80);
   CHECK(found >= 0.9 * cases);
+}
+
+TEST_CASE("lns: the exact repair and the waits estimate are deterministic and never lose") {
+  for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
+    for (long long waits : {0, 1}) {
+      auto in = generated(family, 4, 24, 4, mission::CostKind::Minmax);
+      INFO(family << " waits " << waits);
+      const auto g = run_greedy(in.problem);
+      const auto a = run_lns(in.problem, 300, 11, 4, waits);
+      const auto b = run_lns(in.problem, 300, 11, 4, waits);
+      REQUIRE(g.plan);
+      REQUIRE(a.plan);
+      REQUIRE(b.plan);
+      auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
+      lns::LnsPlanner planner;
+      schedule::drop_wall_clock(ja["stats"], planner.specs().stats);
+      schedule::drop_wall_clock(jb["stats"], planner.specs().stats);
+      CHECK(ja == jb);
+      CHECK(ja["stats"]["exact_repairs"].get<long long>() > 0);
+      CHECK(ja["stats"]["exact_complete"].get<long long>() <= ja["stats"]["exact_repairs"].get<long long>());
+      CHECK(schedule::verify(in.problem, *a.plan).empty());
+      CHECK(a.plan->cost <= g.plan->cost + 1e-9);
+    }
+  }
+}
+
+TEST_CASE("lns: without the exact repair no round is repaired exactly") {
+  auto in = generated("chain", 4, 24, 2, mission::CostKind::Cumulative);
+  const auto r = run_lns(in.problem, 200, 3, 0);
+  REQUIRE(r.plan);
+  CHECK(r.plan->stats["exact_repairs"].get<long long>() == 0);
+  CHECK(r.plan->stats["exact_timed"].get<long long>() == 0);
+  CHECK(schedule::verify(in.problem, *r.plan).empty());
+}
+
+TEST_CASE("lns: the trajectory of new best plans") {
+  for (const char* family : {"parallel", "mixed"}) {
+    auto in = generated(family, 4, 40, 5, mission::CostKind::Minmax);
+    INFO(family);
+    const auto r = run_lns(in.problem, 400, 2);
+    REQUIRE(r.plan);
+    const auto& st = r.plan->stats;
+    const auto& tr = st["trajectory"];
+    const auto& when = st["trajectory_seconds"];
+    REQUIRE(tr.is_array());
+    REQUIRE(tr.size() >= 1);
+    REQUIRE(when.size() == tr.size());
+    // It starts with the starting plan, each entry better than the one
+    // before, and ends with the plan returned.
+    CHECK(tr[0][0].get<long long>() == 0);
+    CHECK(tr[0][1].get<double>() == Approx(st["start_cost"].get<double>()));
+    CHECK(static_cast<long long>(tr.size()) == st["improved"].get<long long>() + 1);
+    for (std::size_t i = 1; i < tr.size(); ++i) {
+      CHECK(tr[i][0].get<long long>() > tr[i - 1][0].get<long long>());
+      CHECK(tr[i][1].get<double>() < tr[i - 1][1].get<double>());
+      CHECK(when[i].get<double>() >= when[i - 1].get<double>());
+    }
+    CHECK(tr.back()[1].get<double>() == Approx(r.plan->cost));
+    CHECK(st["seconds_to_1pct"].get<double>() <= st["seconds_to_best"].get<double>() + 1e-12);
+    CHECK(st["seconds_to_1pct"].get<double>() >= when[0].get<double>());
+    // --deterministic keeps the rounds and drops the times.
+    auto js = st;
+    lns::LnsPlanner planner;
+    schedule::drop_wall_clock(js, planner.specs().stats);
+    CHECK(js.contains("trajectory"));
+    CHECK_FALSE(js.contains("trajectory_seconds"));
+    CHECK_FALSE(js.contains("seconds_to_1pct"));
+    CHECK_FALSE(js.contains("seconds_to_best"));
+  }
+}
+
+TEST_CASE("lns: seconds_to_within") {
+  std::vector<lns::TrajectoryPoint> t{{0.1, 0, 200}, {0.5, 10, 104}, {0.9, 30, 103.5}, {2.0, 90, 103}};
+  CHECK(lns::seconds_to_within(t, 0.01) == 0.5);
+  CHECK(lns::seconds_to_within(t, 0.001) == 2.0);
+  CHECK(lns::seconds_to_within(t, 1.0) == 0.1);
+  CHECK(lns::seconds_to_within({}, 0.01) == 0);
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "spaplan/bench/generator.hpp"
@@ -78,6 +79,10 @@ struct Row {
   double seconds = 0;
   std::optional<long long> nodes;     // stats "nodes" (enumerate: "candidates")
   std::string message;                // why error / infeasible, notes
+  // The method's new best plans as (seconds, cost), from its stats
+  // `trajectory_seconds` and `trajectory` (lns); not in the CSV
+  // (convergence.hpp writes it).
+  std::vector<std::pair<double, double>> trajectory;
 };
 
 // An outside program run on every instance (`bench --external`): a /bin/sh

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "spaplan/schedule/planner.hpp"
 
@@ -23,6 +24,22 @@ struct LnsOptions {
   long long stagnation = 2000;
   // A proven lower bound on the optimum: the rounds end when a plan meets it.
   std::optional<double> lower_bound;
+  // Freed sets of at most this many objectives may be repaired exactly (the
+  // best re-insertion into the kept plan, docs/algorithms.md); 0: never.
+  int exact_size = 3;
+  // Candidates the exact repair times at most, per repair.
+  long long exact_leaves = 40;
+  // The greedy repair estimates with the waits of the plan's last timing
+  // (docs/algorithms.md), not by travel and task time alone.
+  bool waits = false;
+};
+
+// One new best plan: when (wall clock, from the solve's start), after how
+// many rounds, and its cost. The first entry is the starting plan.
+struct TrajectoryPoint {
+  double seconds = 0;
+  long long round = 0;
+  double cost = 0;
 };
 
 struct LnsStats {
@@ -32,6 +49,11 @@ struct LnsStats {
   long long untimed = 0;      // repaired plans the timing rejected (an order cycle, a window)
   double start_cost = 0;      // the plan it started from
   double seconds_to_best = 0;
+  long long exact = 0;           // rounds repaired exactly
+  long long exact_complete = 0;  // of those, the search ended within its budget (the best re-insertion)
+  long long exact_better = 0;    // of those, the exact repair beat the greedy one
+  long long exact_timed = 0;     // candidates the exact repairs timed
+  std::vector<TrajectoryPoint> trajectory;  // every new best plan, in order
 };
 
 struct LnsResult {
@@ -41,6 +63,9 @@ struct LnsResult {
   bool stopped = false;  // `stop` fired before the rounds were done
   bool met_bound = false;  // `best` costs no more than LnsOptions::lower_bound: optimal
 };
+
+// When the trajectory first came within `fraction` of its last cost (0 when empty).
+double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction);
 
 // Improves `start` (a plan of p: its atoms a selection of the term, timed
 // feasible by schedule::earliest_timing). Never returns a plan costlier

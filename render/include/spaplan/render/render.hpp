@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "spaplan/schedule/plan.hpp"
@@ -50,6 +51,22 @@ std::string vehicle_colour(int v);
 
 // Text with &, <, >, " and ' replaced by entities (for text and attributes).
 std::string escape_xml(std::string_view s);
+
+// A convergence chart (docs/results.md): for each series, the cost of the
+// best plan found so far against the time it was found, drawn as the excess
+// over `reference` in percent, on a log time axis from t_min to t_max.
+struct ConvergenceSeries {
+  std::string name;
+  std::vector<std::pair<double, double>> points;  // (seconds, cost), in time order
+  double reference = 0;                           // e.g. the best known cost
+  double end = 0;                                 // when the run ended (the line goes on to there)
+};
+struct ConvergenceOptions {
+  double width = 900, height = 420;  // px
+  double t_min = 0.01, t_max = 10;   // seconds
+};
+std::string render_convergence(const std::string& title, const std::vector<ConvergenceSeries>& series,
+                               const ConvergenceOptions& o = {});
 
 std::string render_svg_map(const schedule::Problem& p, const schedule::Plan& plan, const MapOptions& o = {});
 std::string render_gantt(const schedule::Problem& p, const schedule::Plan& plan, const GanttOptions& o = {});
