@@ -34,7 +34,7 @@ std::string render_convergence(const std::string& title, const std::vector<Conve
 
   detail::SvgWriter w(W, H);
   w.leaf("rect", detail::cat(box("0", "0", num(W), num(H)), {{"fill", "#FFFFFF"}}));
-  w.text(title, {{"x", num(left)}, {"y", "28"}, {"font-size", "16"}, {"font-weight", "bold"}});
+  w.text(title, {{"class", "title"}, {"x", num(left)}, {"y", "28"}, {"font-size", "16"}, {"font-weight", "bold"}});
   // Axes, grid and ticks: decades of seconds, fifths of the excess.
   w.open("g", {{"stroke", "#000000"}, {"stroke-width", "1"}});
   w.leaf("line", segment(num(left), num(top + ph), num(left + pw), num(top + ph)));
@@ -65,11 +65,11 @@ std::string render_convergence(const std::string& title, const std::vector<Conve
       pts.push_back({X(s.points[j].first), y});
     }
     pts.push_back({X(std::max(s.end, s.points.back().first)), pts.back().y});
-    w.leaf("polyline", {{"points", detail::points_attr(pts)}, {"fill", "none"}, {"stroke", colour}, {"stroke-width", "1.8"}});
+    w.leaf("polyline", {{"class", "series"}, {"points", detail::points_attr(pts)}, {"fill", "none"}, {"stroke", colour}, {"stroke-width", "1.8"}});
     const double ly = top + 14 + 18 * static_cast<double>(i);
     w.leaf("line", detail::cat(segment(num(left + pw + 16), num(ly - 4), num(left + pw + 40), num(ly - 4)),
                                {{"stroke", colour}, {"stroke-width", "2"}}));
-    w.text(s.name, {{"x", num(left + pw + 46)}, {"y", num(ly)}, {"font-size", "11"}});
+    w.text(s.name, {{"class", "legend"}, {"x", num(left + pw + 46)}, {"y", num(ly)}, {"font-size", "11"}});
   }
   return w.finish();
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "spaplan/bench/convergence.hpp"
 #include "spaplan/bench/runner.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 
@@ -100,7 +101,7 @@ namespace {
 // their cost (fail verification), one that throws, one that claims a bound
 // it cannot have.
 struct Wrap : schedule::Planner {
-  enum Mode { Honest, Lying, Throwing, Overbound, Crashing, Hanging } mode;
+  enum Mode { Honest, Lying, Throwing, Overbound, Crashing, Hanging, Anytime } mode;
   explicit Wrap(Mode m) : mode(m) {}
   schedule::PlannerSpecs specs() const override {
     schedule::PlannerSpecs s;
@@ -114,6 +115,11 @@ struct Wrap : schedule::Planner {
     if (mode == Hanging) std::this_thread::sleep_for(std::chrono::seconds(30));  // ignores `s`
     auto r = schedule::EnumeratePlanner().solve(p, o, s);
     if (mode == Lying && r.plan) r.plan->cost *= 0.5;
+    if (mode == Anytime && r.plan) {
+      // An anytime method's stats: its new best plans by round and by time.
+      r.plan->stats["trajectory"] = {{0, 2 * r.plan->cost}, {7, 1.005 * r.plan->cost}, {9, r.plan->cost}};
+      r.plan->stats["trajectory_seconds"] = {0.125, 0.25, 0.5};
+    }
     if (mode == Overbound && r.plan) {
       // Stopped without a plan, claiming a bound above the optimum.
       r.status = schedule::Status::TimeLimit;
@@ -133,6 +139,7 @@ bench::PlannerFactory factory() {
     if (m == "overbound") return std::make_unique<Wrap>(Wrap::Overbound);
     if (m == "crashing") return std::make_unique<Wrap>(Wrap::Crashing);
     if (m == "hanging") return std::make_unique<Wrap>(Wrap::Hanging);
+    if (m == "anytime") return std::make_unique<Wrap>(Wrap::Anytime);
     return nullptr;
   };
 }
@@ -270,4 +277,36 @@ TEST_CASE("isolated solves: a crash is an error row, a hang is killed") {
   REQUIRE(here.rows.size() == 1);
   here.rows[0].seconds = sum.rows[2].seconds;
   CHECK(bench::csv_row(here.rows[0]) == bench::csv_row(sum.rows[2]));
+}
+
+TEST_CASE("run_bench: an anytime method's trajectory, in and out of process, and its convergence tables") {
+  for (bool isolate : {false, true}) {
+    bench::BenchOptions o;
+    o.methods = {"enumerate", "anytime"};
+    o.make = factory();
+    o.isolate = isolate;
+    auto sum = bench::run_bench({bench::make_instance({"chain", 2, 3, 1})}, o);
+    REQUIRE(sum.rows.size() == 2);
+    INFO("isolate " << isolate);
+    CHECK(sum.rows[0].trajectory.empty());
+    const auto& r = sum.rows[1];
+    REQUIRE(r.cost);
+    REQUIRE(r.trajectory.size() == 3);
+    CHECK(r.trajectory[0].first == 0.125);
+    CHECK(r.trajectory[0].second == Approx(2 * *r.cost));
+    CHECK(r.trajectory[2].second == Approx(*r.cost));
+    // Within 1% of the final plan from the second entry on.
+    CHECK(bench::seconds_to_within(r, 0.01) == 0.25);
+    CHECK_FALSE(bench::seconds_to_within(sum.rows[0], 0.01));
+    const std::string csv = bench::write_convergence_csv(sum.rows);
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 4);  // header and three entries
+    CHECK_THAT(csv, Catch::StartsWith("instance,family,method,seconds,cost\nchain-v2-t3-s1,chain,anytime,0.1250,"));
+    CHECK_THAT(bench::write_convergence_markdown(sum.rows), Catch::Contains("| chain-v2-t3-s1 | anytime |"));
+    const auto lines = bench::chart_lines(sum.rows, "chain");
+    REQUIRE(lines.size() == 1);
+    CHECK(lines[0].reference == Approx(*r.cost));
+    CHECK(bench::chart_lines(sum.rows, "sync").empty());
+    // The CSV stays as it was: no trajectory column.
+    CHECK(bench::read_csv(bench::write_csv(sum.rows)).size() == 2);
+  }
 }

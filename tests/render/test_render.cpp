@@ -1,11 +1,13 @@
 // Parse-level checks of the plan pictures: the SVG text is well-formed and
 // carries the elements the pictures promise (paths, labels, loiters, sync).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <pugixml.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "spaplan/mission/mission.hpp"
@@ -242,4 +244,35 @@ TEST_CASE("a plan without waypoints is drawn from its schedule") {
   schedule::Plan bare = s.plan;
   for (auto& v : bare.vehicles) v.waypoints.clear();
   CHECK(render::render_svg_map(s.problem, bare) == render::render_svg_map(s.problem, s.plan));
+}
+
+TEST_CASE("convergence chart: one step line per series, labelled, inside the plot, deterministic") {
+  std::vector<render::ConvergenceSeries> series{
+      {"a<1>", {{0.005, 150}, {0.2, 120}, {3, 101}}, 100, 10},
+      {"b", {{0.02, 110}, {0.5, 100}}, 100, 2},
+      {"no reference", {{0.1, 5}}, 0, 1},  // left out: nothing to measure it against
+  };
+  const std::string svg = render::render_convergence("t & u", series);
+  auto doc = parse(svg);
+  CHECK(std::string(doc.select_node("//text[@class='title']").node().child_value()) == "t & u");
+  CHECK(count(doc, "//polyline[@class='series']") == 2);
+  CHECK(count(doc, "//text[@class='legend']") == 2);
+  CHECK(std::string(doc.select_node("//text[@class='legend']").node().child_value()) == "a<1>");
+  // Every point of every line lies in the picture.
+  for (auto n : doc.select_nodes("//polyline[@class='series']")) {
+    std::string pts = n.node().attribute("points").value();
+    std::replace(pts.begin(), pts.end(), ',', ' ');
+    std::istringstream in(pts);
+    double x = 0, y = 0;
+    int k = 0;
+    while (in >> x >> y) {
+      CHECK(x >= 0);
+      CHECK(x <= 900);
+      CHECK(y >= 0);
+      CHECK(y <= 420);
+      ++k;
+    }
+    CHECK(k >= 3);
+  }
+  CHECK(render::render_convergence("t & u", series) == svg);
 }
