@@ -65,13 +65,14 @@ class ExactSearch {
   // task time (the timing only adds waits), and a later insertion changes
   // that by at least its least change (start times are non-negative, the
   // scenario check, so a vehicle that starts flying adds at least that).
-  double bound(int next) const {
+  double bound(int next, int v_new, double d_new) const {
     const auto& m = p_.m();
     const bool minmax = p_.cost == mission::CostKind::Minmax;
     double total = 0, top = 0;
     for (std::size_t v = 0; v < route_.size(); ++v) {
-      if (s_.seq[v].empty()) continue;  // completion 0: nothing flown
-      const double c = m.vehicle(static_cast<int>(v)).start_time + route_[v];
+      const bool here = static_cast<int>(v) == v_new;
+      if (s_.seq[v].empty() && !here) continue;  // completion 0: nothing flown
+      const double c = m.vehicle(static_cast<int>(v)).start_time + route_[v] + (here ? d_new : 0);
       total += c;
       top = std::max(top, c);
     }
@@ -217,11 +218,7 @@ class ExactSearch {
             d += legs_.time(v, x, c.option, nx.atom, nx.option) - legs_.time(v, pa, po, nx.atom, nx.option);
           }
           // The bound with this placement made (an empty vehicle starts flying).
-          route_[static_cast<std::size_t>(v)] += d;
-          r.insert(r.begin() + pos, schedule::Step{x, c.option});
-          const double lb = bound(static_cast<int>(i) + 1);
-          r.erase(r.begin() + pos);
-          route_[static_cast<std::size_t>(v)] -= d;
+          const double lb = bound(static_cast<int>(i) + 1, v, d);
           if (!cuts(lb)) places.push_back({lb, d, v, pos, c.option});
         }
       }

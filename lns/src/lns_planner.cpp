@@ -70,7 +70,8 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
                                 {"dive_nodes", start.stats.nodes},  {"root_bound", start.stats.root_bound},
                                 {"met_bound", r.met_bound},         {"exact_repairs", r.stats.exact},
                                 {"exact_complete", r.stats.exact_complete}, {"exact_better", r.stats.exact_better},
-                                {"exact_timed", r.stats.exact_timed}, {"trajectory", rounds},
+                                {"exact_timed", r.stats.exact_timed}, {"exact_nodes", r.stats.exact_nodes},
+                                {"trajectory", rounds},
                                 {"trajectory_seconds", when},
                                 {"seconds_to_1pct", seconds_to_within(r.stats.trajectory, 0.01)}};
   // The dive's bound is the tree search's root bound: proven, whatever the
@@ -106,6 +107,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
              {"exact_complete", StatKind::Count, "lns: exact repair searches that ended within their budget"},
              {"exact_better", StatKind::Count, "lns: exact repairs that beat the greedy repair of the same freed set"},
              {"exact_timed", StatKind::Count, "lns: candidates the exact repairs timed"},
+             {"exact_nodes", StatKind::Count, "lns: placements the exact repairs looked at"},
              {"trajectory", StatKind::List, "lns: [round, cost] of the starting plan and of every new best plan"},
              {"trajectory_seconds", StatKind::Seconds, "lns: when each entry of trajectory was found (list)"},
              {"seconds_to_1pct", StatKind::Seconds, "lns: time to the first plan within 1% of the final one"}};

@@ -155,7 +155,7 @@ struct ExactBudget {
 struct ExactOutcome {
   bool found = false;     // a plan cheaper than `incumbent`: s holds it (timed: cost, start)
   bool complete = false;  // the search ended within its budget: nothing cheaper exists
-  long long timed = 0, nodes = 0;
+  long long timed = 0, nodes = 0;  // candidates timed, placements looked at
 };
 ExactOutcome exact_insert(const schedule::Problem& p, const std::vector<int>& atoms, Solution& s, const TermIndex& ti,
                           Legs& legs, const ExactBudget& budget, double incumbent);

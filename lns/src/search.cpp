@@ -28,15 +28,19 @@ constexpr double kReaction = 0.2;     // how far a weight moves to its segment's
 constexpr double kMinWeight = 0.05;
 constexpr double kDeviation = 0.03;   // record-to-record: accepted up to 3% above the best, shrinking to 0
 constexpr std::size_t kMaxBranchSelections = 8;  // the exact `+` repair: selections tried at most
+constexpr long long kExactNodes = 20000;         // placements an exact repair looks at at most
+constexpr double kPlacementsPerTiming = 2000;
+constexpr double kExactWeight = 0.25;            // the exact operators' starting weight (the others: 1)
 
 double same(double a) { return 1e-9 * std::max(1.0, std::abs(a)); }
 
 struct Weights {
   std::array<double, kOps> w{}, score{};
   std::array<int, kOps> uses{};
-  // Timings the rounds of each operator ran (a greedy round times one plan,
-  // an exact one every candidate it looks at): the work a round costs,
-  // counted rather than clocked so that a run stays deterministic.
+  // The work the rounds of each operator did, in timings: a greedy round
+  // times one plan, an exact one every candidate it looks at, plus its
+  // placements looked at (kPlacementsPerTiming of them cost about one
+  // timing); counted rather than clocked so that a run stays deterministic.
   std::array<double, kOps> work{};
 
   int pick(detail::Rng& rng) const {
@@ -55,11 +59,12 @@ struct Weights {
   void update() {
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (w[i] <= 0 || uses[i] == 0) continue;
-      // The score per round, divided by the square root of the timings per
-      // round: an operator that costs many timings must earn more per round.
+      // The score per round, divided by the work per round: an operator
+      // that costs many timings must earn that much more per round.
       const double per_round = score[i] / uses[i];
-      const double cost = std::sqrt(std::max(1.0, work[i] / uses[i]));
-      w[i] = std::max(kMinWeight, (1 - kReaction) * w[i] + kReaction * per_round / cost);
+      // The floor as well: an expensive operator may fall further.
+      const double cost = std::max(1.0, work[i] / uses[i]);
+      w[i] = std::max(kMinWeight / cost, (1 - kReaction) * w[i] + kReaction * per_round / cost);
       score[i] = 0;
       uses[i] = 0;
       work[i] = 0;
@@ -122,9 +127,10 @@ Repaired exact_round(Ctx& c, const std::vector<double>& rank, detail::Solution& 
   Repaired g = Repaired::Untimed;
   if (detail::insert_atoms(c.p, moved, greedy, c.ti, c.legs, rank, nullptr, c.o.waits)) g = timed(c.p, greedy);
   const double incumbent = g == Repaired::Timed ? greedy.cost : std::numeric_limits<double>::infinity();
-  const auto e = detail::exact_insert(c.p, moved, cand, c.ti, c.legs, {c.o.exact_leaves, 200000, &c.stop}, incumbent);
+  const auto e = detail::exact_insert(c.p, moved, cand, c.ti, c.legs, {c.o.exact_leaves, kExactNodes, &c.stop}, incumbent);
   c.st.exact_complete += e.complete;
   c.st.exact_timed += e.timed;
+  c.st.exact_nodes += e.nodes;
   if (e.found) {
     c.st.exact_better += g == Repaired::Timed;
     return Repaired::Timed;
@@ -163,9 +169,10 @@ Repaired exact_alternative_round(Ctx& c, const std::vector<double>& rank, detail
     }
     detail::Solution trial = cand;
     for (int a : sel) trial.selected[static_cast<std::size_t>(a)] = 1;
-    const auto e = detail::exact_insert(c.p, sel, trial, c.ti, c.legs, {left, 200000, &c.stop}, best_cost);
+    const auto e = detail::exact_insert(c.p, sel, trial, c.ti, c.legs, {left, kExactNodes, &c.stop}, best_cost);
     left -= e.timed;
     c.st.exact_timed += e.timed;
+    c.st.exact_nodes += e.nodes;
     complete = complete && e.complete;
     if (e.found) {
       best_cost = trial.cost;
@@ -212,6 +219,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
 
   Weights wt;
   wt.w.fill(1);
+  wt.w[kExactOp] = wt.w[kExactAltOp] = kExactWeight;
   if (ti.alts().empty()) wt.w[static_cast<std::size_t>(Removal::Alternative)] = 0;
   if (ti.sequences().empty()) wt.w[static_cast<std::size_t>(Removal::Operand)] = 0;
   if (o.exact_size <= 0) wt.w[kExactOp] = 0;
@@ -240,11 +248,12 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       rank_fresh = true;
     }
     detail::Solution cand = cur;
-    const long long timed_before = res.stats.exact_timed;
+    const long long timed_before = res.stats.exact_timed, nodes_before = res.stats.exact_nodes;
     const Repaired r = op == kExactOp      ? exact_round(ctx, rank, cand)
                        : op == kExactAltOp ? exact_alternative_round(ctx, rank, cand)
                                            : greedy_round(ctx, op, placed, rank, cand);
-    wt.work[static_cast<std::size_t>(op)] += 1 + static_cast<double>(res.stats.exact_timed - timed_before);
+    wt.work[static_cast<std::size_t>(op)] += 1 + static_cast<double>(res.stats.exact_timed - timed_before) +
+                                             static_cast<double>(res.stats.exact_nodes - nodes_before) / kPlacementsPerTiming;
     if (r == Repaired::Untimed) ++res.stats.untimed;
     if (r == Repaired::Timed) {
       // How far along the run is: rounds, rounds since the last new best

@@ -53,6 +53,7 @@ struct LnsStats {
   long long exact_complete = 0;  // of those, the search ended within its budget (the best re-insertion)
   long long exact_better = 0;    // of those, the exact repair beat the greedy one
   long long exact_timed = 0;     // candidates the exact repairs timed
+  long long exact_nodes = 0;     // placements the exact repairs looked at
   std::vector<TrajectoryPoint> trajectory;  // every new best plan, in order
 };
 
