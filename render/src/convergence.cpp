@@ -35,11 +35,7 @@ std::string render_convergence(const std::string& title, const std::vector<Conve
   detail::SvgWriter w(W, H);
   w.leaf("rect", detail::cat(box("0", "0", num(W), num(H)), {{"fill", "#FFFFFF"}}));
   w.text(title, {{"class", "title"}, {"x", num(left)}, {"y", "28"}, {"font-size", "16"}, {"font-weight", "bold"}});
-  // Axes, grid and ticks: decades of seconds, fifths of the excess.
-  w.open("g", {{"stroke", "#000000"}, {"stroke-width", "1"}});
-  w.leaf("line", segment(num(left), num(top + ph), num(left + pw), num(top + ph)));
-  w.leaf("line", segment(num(left), num(top), num(left), num(top + ph)));
-  w.close();
+  // Grid and ticks (decades of seconds, fifths of the excess), then the axes over them.
   for (double t = t0; t <= t1 * 1.0001; t *= 10) {
     w.leaf("line", detail::cat(segment(num(X(t)), num(top), num(X(t)), num(top + ph)), {{"stroke", "#DDDDDD"}}));
     w.text(t >= 1 ? fmt::format("{:.0f}", t) : fmt::format("{:g}", t),
@@ -50,6 +46,10 @@ std::string render_convergence(const std::string& title, const std::vector<Conve
     w.leaf("line", detail::cat(segment(num(left), num(Y(pct)), num(left + pw), num(Y(pct))), {{"stroke", "#EEEEEE"}}));
     w.text(fmt::format("{:g}%", pct), {{"x", num(left - 6)}, {"y", num(Y(pct) + 4)}, {"font-size", "11"}, {"text-anchor", "end"}});
   }
+  w.open("g", {{"stroke", "#000000"}, {"stroke-width", "1"}});
+  w.leaf("line", segment(num(left), num(top + ph), num(left + pw), num(top + ph)));
+  w.leaf("line", segment(num(left), num(top), num(left), num(top + ph)));
+  w.close();
   w.text("seconds (log scale)", {{"x", num(left + pw / 2)}, {"y", num(H - 10)}, {"font-size", "12"}, {"text-anchor", "middle"}});
   w.text("above the reference", {{"x", "14"}, {"y", num(top + ph / 2)}, {"font-size", "12"}, {"text-anchor", "middle"},
                                  {"transform", fmt::format("rotate(-90 14 {})", num(top + ph / 2))}});

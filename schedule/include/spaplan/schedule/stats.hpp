@@ -13,7 +13,7 @@ namespace spaplan::schedule {
 enum class StatKind {
   Count,    // an integer count (nodes, rows)
   Number,   // a figure that is the same on every run (a cost, a bound)
-  Seconds,  // wall-clock time (or a list of times): differs between runs, left out by --deterministic
+  Seconds,  // wall-clock time: differs between runs, left out by --deterministic
   Text,     // a word or message
   Flag,     // true / false
   List,     // an array
