@@ -20,8 +20,11 @@ using mission::InputError;
 using mission::Point;
 
 constexpr double kGravity = 9.80665;  // m/s^2
-// Holds shorter than this are rounding noise of the plan's times.
-constexpr double kMinHold = 1e-6;  // s
+// A LoiterAction's Duration is whole milliseconds, and one of 0 never ends
+// in AMASE (LoiterControl ends a loiter only when its Duration is above 0):
+// a hold that rounds to under 1 ms is not written (the vehicle leaves at
+// most half a millisecond early).
+constexpr long long kMinLoiterMs = 1;
 
 long long integer_id(const std::string& id, const std::string& what) {
   errno = 0;
@@ -139,8 +142,8 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
       number_child(wp, "ClimbRate", 0);
       text_child(wp, "TurnType", "TurnShort");
       pugi::xml_node actions = wp.append_child("VehicleActionList");
-      const double hold = st.depart - st.arrive;
-      if (hold > kMinHold) {
+      const long long hold_ms = std::llround((st.depart - st.arrive) * 1000);
+      if (hold_ms >= kMinLoiterMs) {
         pugi::xml_node loiter = object(actions, "LoiterAction");
         id_list(loiter, "AssociatedTaskList", tasks);
         text_child(loiter, "LoiterType", "Circular");
@@ -148,7 +151,7 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
         number_child(loiter, "Axis", 0);
         number_child(loiter, "Length", 0);
         text_child(loiter, "Direction", "VehicleDefault");
-        integer_child(loiter, "Duration", std::llround(hold * 1000));
+        integer_child(loiter, "Duration", hold_ms);
         number_child(loiter, "Airspeed", veh->speed);
         location3d(loiter.append_child("Location"), g, veh->altitude);
       }

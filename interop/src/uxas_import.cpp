@@ -336,7 +336,9 @@ ImportResult import_uxas(const std::string& dir, const ImportOptions& options) {
   UxasConfig cfg = load_uxas_config(dir, options.uxas_cfg, cfg_warnings);
   for (const fs::path& rel : files) {
     const fs::path full = fs::path(dir) / rel;
-    const File f = File::load(full.string(), full.generic_string());
+    File f = File::load(full.string(), full.generic_string());
+    // Real32 fields as floats, as they arrive on the wire (serve).
+    f.set_real32_as_float(true);
     if (is_uxas_cfg(f)) continue;  // a UxAS configuration, read above when it is the one used
     reader.read(f);
   }

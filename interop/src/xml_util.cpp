@@ -9,6 +9,9 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+
+#include "lmcp_schema.hpp"
 
 namespace spaplan::interop::xml {
 
@@ -130,6 +133,30 @@ pugi::xml_node File::object(pugi::xml_node field) const {
   return only;
 }
 
+namespace {
+
+// Whether element n holds a real32: a <real32> array item, or a field that
+// the LMCP schema (CMASI, IMPACT) declares real32 in the struct its parent
+// element names.
+bool is_real32(pugi::xml_node n) {
+  if (std::string_view(n.name()) == "real32") return true;
+  const pugi::xml_node p = n.parent();
+  if (p.type() != pugi::node_element) return false;
+  const std::string series = p.attribute("Series").value();
+  const lmcp::schema::TypeDef* t = nullptr;
+  for (const char* s : {"CMASI", "IMPACT"})
+    if (series.empty() || series == s) {
+      t = lmcp::schema::find(s, p.name());
+      if (t) break;
+    }
+  if (!t) return false;
+  for (const lmcp::schema::FieldDef* f : t->fields)
+    if (f->name == n.name()) return f->kind == lmcp::schema::Kind::Real32 && !f->array;
+  return false;
+}
+
+}  // namespace
+
 double File::parse_number(pugi::xml_node n) const {
   const std::string t = trimmed(n.child_value());
   if (t.empty()) fail(n, "expected a number, got nothing");
@@ -138,6 +165,11 @@ double File::parse_number(pugi::xml_node n) const {
   const double v = std::strtod(t.c_str(), &end);
   if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) {
     fail(n, fmt::format("expected a finite number, got {}", quoted(t)));
+  }
+  if (real32_ && is_real32(n)) {
+    const float f = static_cast<float>(v);
+    if (!std::isfinite(f)) fail(n, fmt::format("{} is out of range for a real32", quoted(t)));
+    return static_cast<double>(f);
   }
   return v;
 }

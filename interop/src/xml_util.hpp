@@ -55,6 +55,12 @@ class File {
   // (<TaskList><int64>1</int64></TaskList><TaskList>...), so they are merged.
   std::vector<long long> id_list(pugi::xml_node parent, const char* name) const;
 
+  // LMCP's numbers as UxAS's objects hold them: a field the schema declares
+  // real32 (and a <real32> array item) is rounded to a float, as the LMCP
+  // wire carries it, so a message file and the same message decoded from
+  // the wire read the same numbers. Off by default (AMASE files, plans).
+  void set_real32_as_float(bool on) { real32_ = on; }
+
   double parse_number(pugi::xml_node n) const;
   long long parse_integer(pugi::xml_node n) const;
 
@@ -65,6 +71,7 @@ class File {
   std::string display_;
   std::vector<std::size_t> line_starts_;
   std::unique_ptr<pugi::xml_document> doc_;
+  bool real32_ = false;
 };
 
 std::string where_in(const std::string& display, const std::string& text, std::size_t offset);

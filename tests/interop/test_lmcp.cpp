@@ -176,6 +176,40 @@ TEST_CASE("firefight's synchronized line searches wait with loiters", "[interop]
   CHECK(interop::read_automation_response(path).size() == 4);
 }
 
+TEST_CASE("no LoiterAction of a zero duration is written", "[interop][lmcp]") {
+  const Solved s = solve("temporal-test-1");
+  // Every Duration written for the examples is at least 1 ms.
+  for (const std::string& name : spaplan::testing::solvable_uxas_folders()) {
+    INFO(name);
+    const Solved e = solve(name);
+    for (const auto& mc : interop::parse_automation_response(interop::write_automation_response(e.mission->scenario(), e.plan)))
+      for (const auto& w : mc.waypoints)
+        if (w.loiter) CHECK(w.loiter->duration_ms >= 1);
+  }
+  // A hold of 0.3 ms (a waypoint repeated 0.3 ms later) rounds to 0 ms and
+  // is left out; one of 0.6 ms is written as 1 ms.
+  auto with_hold = [&](double hold) {
+    schedule::Plan plan = s.plan;
+    schedule::VehiclePlan& vp = plan.vehicles.front();
+    REQUIRE(vp.waypoints.size() >= 2);
+    schedule::Waypoint again = vp.waypoints[1];
+    again.t += hold;
+    for (std::size_t k = 2; k < vp.waypoints.size(); ++k) vp.waypoints[k].t += hold;
+    vp.waypoints.insert(vp.waypoints.begin() + 2, again);
+    const auto commands = interop::parse_automation_response(interop::write_automation_response(s.mission->scenario(), plan));
+    return interop::route_of(commands.front());
+  };
+  const auto none = [](const std::vector<interop::LmcpWaypoint>& r) {
+    return std::none_of(r.begin(), r.end(), [](const auto& w) { return w.loiter.has_value(); });
+  };
+  REQUIRE(none(with_hold(0)));
+  CHECK(none(with_hold(3e-4)));
+  const std::vector<interop::LmcpWaypoint> one = with_hold(6e-4);
+  REQUIRE(one.size() >= 2);
+  REQUIRE(one[1].loiter.has_value());
+  CHECK(one[1].loiter->duration_ms == 1);
+}
+
 TEST_CASE("LMCP output needs a geographic origin and integer ids", "[interop][lmcp]") {
   Solved s = solve("temporal-test-1");
   mission::Scenario no_origin = s.mission->scenario();

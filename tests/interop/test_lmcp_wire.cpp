@@ -13,8 +13,10 @@
 
 #include "spaplan/testing/uxas.hpp"
 #include "spaplan/testing/lmcp_compare.hpp"
+#include "spaplan/bnb/planners.hpp"
 #include "spaplan/interop/lmcp_wire.hpp"
 #include "spaplan/interop/uxas.hpp"
+#include "spaplan/mission/mission.hpp"
 #include "spaplan/mission/scenario.hpp"
 
 using namespace spaplan;
@@ -132,6 +134,8 @@ TEST_CASE("a folder decoded from the wire imports as the folder itself", "[inter
     // real32 fields travel as floats: the same to float precision.
     CHECK(same_json(nlohmann::json::parse(mission::write_scenario_json(a.scenario)),
                     nlohmann::json::parse(mission::write_scenario_json(b.scenario)), ""));
+    // And bit for bit: the importer reads a file's real32 fields as floats.
+    CHECK(mission::write_scenario_json(a.scenario) == mission::write_scenario_json(b.scenario));
     // The same warnings, but for the folder's name.
     auto relative = [](std::vector<std::string> ws, const std::string& dir) {
       for (std::string& w : ws)
@@ -140,6 +144,29 @@ TEST_CASE("a folder decoded from the wire imports as the folder itself", "[inter
     };
     CHECK(relative(a.warnings, testing::uxas_dir(name)) == relative(b.warnings, wire.str()));
   }
+}
+
+TEST_CASE("assign-tasks plans to the same cost from its files and from the wire", "[interop][lmcp-wire]") {
+  // Its visibility graph has an edge that a real32 Radius's last bits
+  // decide: read as written, the files gave 9561.7 where the wire gave
+  // 9495.8.
+  const std::string dir = testing::uxas_dir("assign-tasks");
+  testing::TempDir wire;
+  for (const fs::path& p : xml_files(dir)) {
+    const std::string xml = slurp(p);
+    wire.write(fs::relative(p, dir).string(), known(xml) ? lmcp::unpack(lmcp::pack(xml, p.string())).xml : xml);
+  }
+  auto cost = [](const std::string& folder) {
+    const mission::Scenario s = import_uxas(folder).scenario;
+    const mission::Mission m(s);
+    const schedule::Problem problem = schedule::bind(m, s.objective, s.dot);
+    bnb::BnbPlanner planner;
+    const schedule::SolveResult r = planner.solve(problem, {}, schedule::Termination::time_limit(60));
+    REQUIRE(r.plan.has_value());
+    CHECK(r.status == schedule::Status::Optimal);
+    return r.plan->cost;
+  };
+  CHECK(cost(dir) == cost(wire.str()));
 }
 
 TEST_CASE("the OpenUxAS examples (IMPACT tasks among them) import the same through the wire", "[interop][lmcp-wire]") {
@@ -206,6 +233,7 @@ TEST_CASE("the OpenUxAS examples (IMPACT tasks among them) import the same throu
       CHECK(a.substr(0, 7) == b.substr(0, 7));
     } else {
       CHECK(same_json(nlohmann::json::parse(a), nlohmann::json::parse(b), ""));
+      CHECK(a == b);  // bit for bit (real32 fields read as floats from files too)
     }
     ++examples;
   }

@@ -8,7 +8,9 @@
 // end-of-route convention). A waypoint's Speed is the speed of the leg that
 // ends there. Where the plan holds a vehicle in place (waiting for a
 // synchronized start, or the dwell of a point task) the waypoint carries a
-// LoiterAction whose Duration (ms) is the hold. docs/formats.md, "UxAS
+// LoiterAction whose Duration (ms) is the hold, never under 1 ms (a hold
+// that rounds to 0 ms is left out: AMASE never ends a loiter of Duration
+// 0). docs/formats.md, "UxAS
 // messages", has the details.
 #pragma once
 
