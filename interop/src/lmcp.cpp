@@ -180,6 +180,23 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
   return out.str();
 }
 
+std::string wrap_unique_response(const std::string& automation_response_xml, long long response_id) {
+  pugi::xml_document inner;
+  if (!inner.load_string(automation_response_xml.c_str()) ||
+      std::string(inner.document_element().name()) != "AutomationResponse") {
+    throw InputError("AutomationResponse", "expected the XML of one AutomationResponse");
+  }
+  pugi::xml_document doc;
+  pugi::xml_node unique = doc.append_child("UniqueAutomationResponse");
+  unique.append_attribute("Series").set_value("UXTASK");
+  integer_child(unique, "ResponseID", response_id);
+  unique.append_child("OriginalResponse").append_copy(inner.document_element());
+  unique.append_child("FinalStates");
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
+  return out.str();
+}
+
 namespace {
 
 LmcpMissionCommand read_command(const xml::File& f, pugi::xml_node mc) {

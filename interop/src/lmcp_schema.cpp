@@ -2,7 +2,8 @@
 // field ...", each field "Name:type", "Name:type[]" (an array) and
 // optionally "=default". Types are the LMCP primitives, the enums below and
 // the structs. The struct number (LMCP's type id) is its position in the
-// list, from 1, as in the MDM. Checked byte for byte against AMASE's
+// list, from 1, as in the MDM, or given as "@N" before the name (a series
+// of which only some structs are here). Checked byte for byte against AMASE's
 // lmcplib.jar by tests/interop/test_lmcp_java.cpp.
 #include "lmcp_schema.hpp"
 
@@ -212,6 +213,38 @@ const SeriesText kImpact = {
     },
 };
 
+// UxAS's own task series (UXTASK 7, package uxas.messages.task): the three
+// structs a planner on the bus needs, at their MDM type numbers ("@N").
+const SeriesText kUxTask = {
+    "UXTASK",
+    "uxas.messages.task",
+    7,
+    {},
+    {
+        "@3 PlanningState | EntityID:int64 PlanningPosition:CMASI/Location3D PlanningHeading:real32",
+        "@8 UniqueAutomationRequest | RequestID:int64 OriginalRequest:CMASI/AutomationRequest SandBoxRequest:bool "
+        "PlanningStates:PlanningState[]",
+        "@9 UniqueAutomationResponse | ResponseID:int64 OriginalResponse:CMASI/AutomationResponse "
+        "FinalStates:PlanningState[]",
+    },
+};
+
+// SoI's TemporalAutomationRequest (an AutomationRequest whose
+// TaskRelationships may use the timing operators), in a series of
+// spaplan's own: no public MDM defines it, so its layout is the fields its
+// message files carry, a Label and then AutomationRequest's
+// (docs/formats.md, "LMCP on the wire"). Series "TEMPORAL", version 1.
+const SeriesText kTemporal = {
+    "TEMPORAL",
+    "spaplan.temporal",
+    1,
+    {},
+    {
+        "TemporalAutomationRequest | Label:string EntityList:int64[] TaskList:int64[] TaskRelationships:string "
+        "OperatingRegion:int64 RedoAllTasks:bool",
+    },
+};
+
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
   std::vector<std::string> out;
@@ -232,8 +265,9 @@ struct Series {
   std::string name;
   std::uint64_t id = 0;
   std::map<std::string, std::unique_ptr<EnumDef>> enums;
-  std::vector<std::unique_ptr<TypeDef>> types;  // by type id - 1
+  std::vector<std::unique_ptr<TypeDef>> types;  // in type id order
   std::map<std::string, TypeDef*> by_name;
+  std::map<std::uint32_t, TypeDef*> by_type;
 };
 
 // Builds a series from its text; a mistake in the table is a bug, so it
@@ -261,9 +295,16 @@ std::unique_ptr<Series> build(const SeriesText& t, const std::vector<const Serie
     d->series = t.name;
     d->series_id = s->id;
     d->version = t.version;
-    d->type = static_cast<std::uint32_t>(k + 1);
-    d->name = w.at(0);
-    std::size_t i = 1;
+    // Type numbers count from 1 in list order, or are given ("@8 Name").
+    std::size_t i = 0;
+    d->type = s->types.empty() ? 1 : s->types.back()->type + 1;
+    if (w.at(0).size() > 1 && w[0][0] == '@') {
+      d->type = static_cast<std::uint32_t>(std::stoul(w[0].substr(1)));
+      if (!s->types.empty() && d->type <= s->types.back()->type)
+        throw std::logic_error(fmt::format("LMCP schema: type numbers of {} must increase", t.name));
+      ++i;
+    }
+    d->name = w.at(i++);
     std::string parent;
     if (w.at(i) == ":") {
       parent = w.at(i + 1);
@@ -288,6 +329,7 @@ std::unique_ptr<Series> build(const SeriesText& t, const std::vector<const Serie
     }
     parents.push_back(parent);
     s->by_name[d->name] = d.get();
+    s->by_type[d->type] = d.get();
     s->types.push_back(std::move(d));
   }
   // Resolve names (here first, then in the series this one builds on),
@@ -349,13 +391,15 @@ const std::vector<std::unique_ptr<Series>>& all_series() {
     std::vector<std::unique_ptr<Series>> v;
     v.push_back(build(kCmasi, {}));
     v.push_back(build(kImpact, {v.front().get()}));
+    v.push_back(build(kUxTask, {v.front().get()}));
+    v.push_back(build(kTemporal, {}));
     return v;
   }();
   return all;
 }
 
 const char* package_of(const std::string& series) {
-  for (const SeriesText* t : {&kCmasi, &kImpact})
+  for (const SeriesText* t : {&kCmasi, &kImpact, &kUxTask, &kTemporal})
     if (series == t->name) return t->package;
   return "";
 }
@@ -389,7 +433,7 @@ std::string TypeDef::full_name() const { return fmt::format("{}.{}", package_of(
 const TypeDef* find(std::uint64_t id, std::uint32_t type) {
   for (const auto& s : all_series()) {
     if (s->id != id) continue;
-    if (type >= 1 && type <= s->types.size()) return s->types[type - 1].get();
+    if (auto it = s->by_type.find(type); it != s->by_type.end()) return it->second;
   }
   return nullptr;
 }

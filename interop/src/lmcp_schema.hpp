@@ -1,6 +1,7 @@
 // The LMCP object layouts the binary codec knows: the CMASI series, version
-// 3, and IMPACT, version 14 (the MDMs that UxAS and AMASE's lmcplib.jar
-// are generated from). Each
+// 3, IMPACT, version 14 (the MDMs that UxAS and AMASE's lmcplib.jar
+// are generated from), three structs of UxAS's UXTASK 7 and spaplan's own
+// TEMPORAL 1 (SoI's TemporalAutomationRequest). Each
 // struct lists its own fields; on the wire a struct's inherited fields come
 // first (the base's, then its own). docs/formats.md, "LMCP on the wire".
 #pragma once

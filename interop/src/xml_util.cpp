@@ -136,19 +136,21 @@ pugi::xml_node File::object(pugi::xml_node field) const {
 namespace {
 
 // Whether element n holds a real32: a <real32> array item, or a field that
-// the LMCP schema (CMASI, IMPACT) declares real32 in the struct its parent
+// the LMCP schema declares real32 in the struct its parent
 // element names.
 bool is_real32(pugi::xml_node n) {
   if (std::string_view(n.name()) == "real32") return true;
   const pugi::xml_node p = n.parent();
   if (p.type() != pugi::node_element) return false;
+  // The series the element names, else CMASI's or IMPACT's type of that name.
   const std::string series = p.attribute("Series").value();
   const lmcp::schema::TypeDef* t = nullptr;
-  for (const char* s : {"CMASI", "IMPACT"})
-    if (series.empty() || series == s) {
-      t = lmcp::schema::find(s, p.name());
-      if (t) break;
-    }
+  if (!series.empty()) {
+    t = lmcp::schema::find(series, p.name());
+  } else {
+    for (const char* s : {"CMASI", "IMPACT"})
+      if ((t = lmcp::schema::find(s, p.name()))) break;
+  }
   if (!t) return false;
   for (const lmcp::schema::FieldDef* f : t->fields)
     if (f->name == n.name()) return f->kind == lmcp::schema::Kind::Real32 && !f->array;

@@ -92,6 +92,9 @@ struct Current {
   std::optional<long long> t0_ms;
   std::set<std::string> lost;
   std::optional<long long> cfg_nodes;  // the UxAS cfg's NumberNodesMaximum
+  // A UniqueAutomationRequest's RequestID: answered with a
+  // UniqueAutomationResponse, as UxAS's planners answer one.
+  std::optional<long long> unique_id;
 };
 
 }  // namespace state
@@ -408,8 +411,15 @@ std::string durations_in_seconds(const std::string& xml) {
   return out.str();
 }
 
-std::string frame_response(const std::string& xml) {
+std::string frame_response(const std::string& xml, const std::optional<long long>& unique_id) {
+  if (unique_id) {
+    return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(interop::wrap_unique_response(xml, *unique_id), "UniqueAutomationResponse"),
+                                           "uxas.messages.task.UniqueAutomationResponse"));
+  }
   return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(xml, "AutomationResponse"), "afrl.cmasi.AutomationResponse"));
+}
+const char* response_word(const std::optional<long long>& unique_id) {
+  return unique_id ? "UniqueAutomationResponse" : "AutomationResponse";
 }
 
 }  // namespace
@@ -461,16 +471,21 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     }
     c.plan = *r.plan;
     c.t0_ms = m.live_time;
+    {
+      pugi::xml_document rq;
+      if (rq.load_string(p.xml.c_str()) && std::string(rq.document_element().name()) == "UniqueAutomationRequest")
+        c.unique_id = integer_child(rq.document_element(), "RequestID").value_or(0);
+    }
     std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
     if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
-    std::string frame = frame_response(xml);
+    std::string frame = frame_response(xml, c.unique_id);
     ++counters_.responses;
-    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; AutomationResponse sent ({}/response.xml)",
-                    name, sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
-                    dir.string()));
+    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; {} sent ({}/response.xml)", name,
+                    sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
+                    response_word(c.unique_id), dir.string()));
     m.current = std::move(c);
     return frame;
   } catch (const std::exception& e) {
@@ -537,9 +552,9 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     ++counters_.responses;
-    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; AutomationResponse sent for {} vehicles", name,
-                    schedule::to_string(c.plan.status), c.plan.cost, future.vehicles.size()));
-    return frame_response(xml);
+    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; {} sent for {} vehicles", name,
+                    schedule::to_string(c.plan.status), c.plan.cost, response_word(c.unique_id), future.vehicles.size()));
+    return frame_response(xml, c.unique_id);
   } catch (const std::exception& e) {
     ++counters_.failures;
     log(fmt::format("{}: {}; nothing sent", name, e.what()));

@@ -88,17 +88,18 @@ std::string frame_of(const std::string& xml) {
 
 }  // namespace
 
-TEST_CASE("lmcplib's frames of every CMASI and IMPACT type decode to its objects, and ours are the same bytes",
+TEST_CASE("lmcplib's frames of every CMASI, IMPACT and UXTASK type decode to its objects, and ours are the same bytes",
           "[lmcp-java]") {
   testing::TempDir out;
   std::vector<std::string> names;  // full type names
   std::string args;
-  for (const auto& [series, package] : {std::pair{"CMASI", "afrl.cmasi."}, std::pair{"IMPACT", "afrl.impact."}})
+  for (const auto& [series, package] : {std::pair{"CMASI", "afrl.cmasi."}, std::pair{"IMPACT", "afrl.impact."},
+                                  std::pair{"UXTASK", "uxas.messages.task."}})
     for (const std::string& n : lmcp::known_types(series)) {
       names.push_back(package + n);
       args += " " + names.back();
     }
-  REQUIRE(names.size() == 60 + 35);
+  REQUIRE(names.size() == 60 + 35 + 3);
   REQUIRE(run(java("pack " + shell_quoted(out.str()) + args)) == 0);
   for (const std::string& full : names) {
     INFO(full);

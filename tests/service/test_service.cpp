@@ -1,6 +1,7 @@
 // `spaplan serve`'s planner on the bus: the Service fed frames directly,
 // and the TCP client against an in-process fake LMCP server on loopback.
 #include <catch2/catch.hpp>
+#include <pugixml.hpp>
 #include <fmt/format.h>
 
 #include <arpa/inet.h>
@@ -47,10 +48,10 @@ std::string frame_of(const std::string& xml) {
 }
 
 // The example's messages as frames: (file name, frame), request last.
-std::vector<std::pair<std::string, std::string>> example_frames() {
+std::vector<std::pair<std::string, std::string>> example_frames(const std::string& dir = kExample) {
   std::vector<std::pair<std::string, std::string>> out, request;
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(kExample))
+  for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.path().extension() == ".xml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const fs::path& p : files) {
@@ -149,6 +150,62 @@ TEST_CASE("a request on the wire gets the plan `solve` makes of the same message
   CHECK(fs::exists(scratch.dir / "request-1" / "request.xml"));
   CHECK(fs::exists(scratch.dir / "request-1" / "response.xml"));
   CHECK(log.has("request 1: 2 vehicles, 6 tasks"));
+}
+
+TEST_CASE("a UniqueAutomationRequest on the wire is answered with a UniqueAutomationResponse", "[service]") {
+  Logged log;
+  Scratch scratch;
+  service::Service svc(options(log, scratch));
+  CHECK(svc.connected().empty());
+  std::vector<std::pair<std::string, std::string>> frames = example_frames();
+  // The example's AutomationRequest inside a UniqueAutomationRequest (UXTASK).
+  pugi::xml_document rq;
+  REQUIRE(rq.load_file((kExample + "/" + frames.back().first).c_str()));
+  std::ostringstream inner;
+  rq.document_element().print(inner);
+  frames.back().second = frame_of("<UniqueAutomationRequest Series=\"UXTASK\"><RequestID>42</RequestID><OriginalRequest>" +
+                                  inner.str() + "</OriginalRequest></UniqueAutomationRequest>");
+  std::string stream;
+  for (const auto& [name, frame] : frames) stream += frame;
+  lmcp::FrameReader r;
+  for (const std::string& f : svc.receive_bytes(stream)) r.feed(f);
+  std::string err;
+  const auto f = r.next(&err);
+  REQUIRE(f);
+  CHECK(f->descriptor == "uxas.messages.task.UniqueAutomationResponse");
+  const lmcp::Decoded d = lmcp::unpack(f->payload);
+  REQUIRE(d.type == "UniqueAutomationResponse");
+  pugi::xml_document got;
+  REQUIRE(got.load_string(d.xml.c_str()));
+  CHECK(got.document_element().child("ResponseID").text().as_llong() == 42);
+  // Its OriginalResponse is what `solve` makes of the same messages.
+  std::ostringstream original;
+  got.document_element().child("OriginalResponse").first_child().print(original);
+  CHECK(lmcp::pack(original.str()) == lmcp::pack(solved_directly(scratch.dir / "request-1")));
+  CHECK(interop::parse_automation_response(d.xml).size() == 2);
+  CHECK(log.has("UniqueAutomationResponse sent"));
+  CHECK(!r.next(&err));
+}
+
+TEST_CASE("SoI's TemporalAutomationRequest is decoded on the wire and answered as from its file", "[service]") {
+  const std::string firefight = std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/uxas/firefight";
+  Logged log_wire, log_file;
+  Scratch scratch;
+  service::Options ow = options(log_wire, scratch), of = options(log_file, scratch);
+  ow.work_dir = (scratch.dir / "wire").string();
+  of.work_dir = (scratch.dir / "file").string();
+  service::Service wire(ow), file(of);
+  CHECK(wire.connected().empty());
+  std::string stream;
+  for (const auto& [name, frame] : example_frames(firefight)) stream += frame;
+  const std::vector<std::string> a = responses(wire.receive_bytes(stream));
+  file.preload(firefight);
+  const std::vector<std::string> b = responses(file.connected());
+  REQUIRE(a.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(a.front() == b.front());
+  CHECK(wire.counters().skipped == 0);
+  CHECK(log_wire.has("(TemporalAutomationRequest, vehicles 400, 500, 600, 700)"));
 }
 
 TEST_CASE("bad frames and bad messages are logged with their place and skipped; the request is still answered", "[service]") {

@@ -46,6 +46,11 @@ struct LmcpOptions {
 std::string write_automation_response(const mission::Scenario& s, const schedule::Plan& plan,
                                       const LmcpOptions& options = {});
 
+// A UniqueAutomationResponse (UXTASK) around an AutomationResponse's XML,
+// the answer UxAS's planners give a UniqueAutomationRequest: ResponseID is
+// the request's RequestID, OriginalResponse the response, no FinalStates.
+std::string wrap_unique_response(const std::string& automation_response_xml, long long response_id);
+
 struct LmcpLoiter {
   std::string type;
   double radius = 0;

@@ -8,7 +8,9 @@
 // in MDM order, inherited ones first. Arrays carry a uint16 count, strings a
 // uint16 length, nested objects the same not-null flag and header.
 //
-// This codec is schema-driven (the CMASI 3 and IMPACT 14 structs) and converts between
+// This codec is schema-driven (the CMASI 3 and IMPACT 14 structs, UXTASK's
+// UniqueAutomationRequest/Response and PlanningState, and SoI's
+// TemporalAutomationRequest in a TEMPORAL series of spaplan's own) and converts between
 // the binary form and LMCP XML, the form the UxAS import reads and the
 // AutomationResponse writer produces, so both paths share one reader.
 #pragma once
@@ -53,7 +55,7 @@ std::string pack(const std::string& xml, const std::string& source = "LMCP XML")
 // The full type name ("afrl.cmasi.AutomationResponse") of an XML object.
 std::string full_name_of(const std::string& xml, const std::string& source = "LMCP XML");
 
-// The object types the codec knows in a series ("CMASI" or "IMPACT"), by
+// The object types the codec knows in a series ("CMASI", "IMPACT", "UXTASK", "TEMPORAL"), by
 // name ("AirVehicleState"), in type id order.
 std::vector<std::string> known_types(const std::string& series = "CMASI");
 
