@@ -1,3 +1,4 @@
+// `amase-plan` (a plan's synchronized starts held for AMASE),
 // `amase-scenario` (a plan's MissionCommands into an AMASE scenario) and
 // `flown-check` (an AMASE record against the plan). docs/uxas.md.
 #include <fmt/format.h>
@@ -6,7 +7,10 @@
 
 #include "common.hpp"
 #include "spaplan/flight/check.hpp"
+#include "spaplan/flight/sync_holds.hpp"
 #include "spaplan/interop/amase.hpp"
+#include "spaplan/interop/lmcp.hpp"
+#include "spaplan/schedule/verify.hpp"
 #include "spaplan/render/render.hpp"
 
 namespace spaplan::app {
@@ -37,6 +41,40 @@ int run_amase_scenario(const ScenarioArgs& a) {
   if (s.loiters_rewritten > 0)
     std::cerr << fmt::format("; {} LoiterAction Duration(s) in seconds, as AMASE reads them", s.loiters_rewritten);
   std::cerr << "\n";
+  return kOk;
+}
+
+struct PlanArgs {
+  std::string scenario, plan, output, lmcp, dot, travel;
+};
+
+int run_amase_plan(const PlanArgs& a) {
+  mission::Scenario s = load_scenario(a.scenario);
+  const schedule::Plan plan = schedule::read_plan_file(a.plan);
+  set_travel(s, a.travel);
+  mission::Mission m(std::move(s));
+  const schedule::Problem p = schedule::bind(m, plan.objective, dot_or(a.dot, m.scenario().dot));
+  auto report = [](const std::vector<std::string>& errs, const std::string& what) {
+    for (const auto& e : errs) std::cout << e << "\n";
+    std::cerr << fmt::format("{}: {} violation{}\n", what, errs.size(), errs.size() == 1 ? "" : "s");
+  };
+  if (auto errs = schedule::verify(p, plan); !errs.empty()) {
+    report(errs, "invalid plan");
+    return kVerifyFailed;
+  }
+  const flight::SyncHoldResult r = flight::with_sync_holds(p, plan);
+  // Every plan written is verified: a delay that breaks the spec (a window,
+  // a bounded `~`) is refused.
+  if (auto errs = schedule::verify(p, r.plan); !errs.empty()) {
+    report(errs, "the plan with sync holds is invalid");
+    return kVerifyFailed;
+  }
+  for (const std::string& line : r.moved) std::cerr << "sync start moved: " << line << "\n";
+  if (r.moved.empty()) std::cerr << "every synchronized start already holds long enough\n";
+  write_file_atomic(a.output, schedule::write_plan_json(r.plan));
+  if (!a.lmcp.empty()) write_file_atomic(a.lmcp, interop::write_automation_response(m.scenario(), r.plan));
+  std::cout << fmt::format("valid: {} plan of {} ({} cost {:.6g})\n", r.plan.method, r.plan.scenario,
+                           mission::to_string(r.plan.objective), r.plan.cost);
   return kOk;
 }
 
@@ -73,6 +111,20 @@ int run_flown_check(const CheckArgs& a) {
 }  // namespace
 
 void add_amase_commands(CLI::App& app, Runner& run) {
+  auto* ap = app.add_subcommand("amase-plan",
+                                "Hold every vehicle of each synchronized start long enough for AMASE to start them "
+                                "together (the start moves later where needed); writes the verified plan");
+  auto pa = std::make_shared<PlanArgs>();
+  ap->add_option("SCENARIO", pa->scenario, "Scenario file or UxAS folder the plan was made for")->required();
+  ap->add_option("PLAN", pa->plan, "Plan file (JSON)")->required();
+  ap->add_option("-o,--output", pa->output, "Write the plan with the holds here (JSON)")->required();
+  ap->add_option("--lmcp", pa->lmcp, "Also write its AutomationResponse (LMCP XML) here");
+  ap->add_option("--dot", pa->dot, "Meaning of `.` (default: the scenario's)")
+      ->check(CLI::IsMember({"completion", "assignment"}));
+  ap->add_option("--travel", pa->travel, "Travel model the plan was made with (default: the scenario's)")
+      ->check(CLI::IsMember({"euclid", "visibility", "dubins"}));
+  ap->callback([&run, pa] { run = [pa] { return run_amase_plan(*pa); }; });
+
   auto* sc = app.add_subcommand("amase-scenario", "Put a plan's MissionCommands into an AMASE scenario as events");
   auto s = std::make_shared<ScenarioArgs>();
   sc->add_option("SCENARIO", s->scenario, "AMASE scenario (XML)")->required();

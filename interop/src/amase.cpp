@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -113,7 +114,21 @@ void add_releases(const std::string& name, pugi::xml_node mc, double at, pugi::x
       pugi::xml_node actions = waypoint_node(copy, route[j].number).child("VehicleActionList");
       while (pugi::xml_node l = actions.child("LoiterAction")) actions.remove_child(l);
     }
-    events.push_back({times[h].depart, copy});
+    // Back over the point by fly-over capture (within a turn radius, the
+    // point behind): for a vehicle circling the point that depends on
+    // nothing but the circle, so it takes the same time wherever on the
+    // circle the release finds it, half a circle (measured, docs/uxas.md).
+    // TurnShort's capture would depend on the bearing to the next
+    // waypoint, and so on where the vehicle is. Released that much early.
+    pugi::xml_node first = waypoint_node(copy, route[h].number);
+    if (pugi::xml_node turn = first.child("TurnType")) {
+      turn.text().set("FlyOver");
+    } else {
+      first.append_child("TurnType").text().set("FlyOver");
+    }
+    const LmcpLoiter& l = *route[h].loiter;
+    const double back = l.airspeed > 0 && l.radius > 0 ? std::numbers::pi * l.radius / l.airspeed : 0;
+    events.push_back({std::max(times[h].arrive, times[h].depart - back), copy});
   }
 }
 

@@ -4,13 +4,15 @@
 # against the plan with `spaplan flown-check`. docs/uxas.md.
 #
 #   fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [--plan-from file|serve]
-#          [--holds release|duration] [--margin S] [-- SOLVE_OPTIONS...]
+#          [--holds release|duration] [--margin S] [--sync-holds] [-- SOLVE_OPTIONS...]
 #
 # AMASE_BUILD is the output folder of build-amase.sh; RUNS_DIR holds the
 # example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
 # from `spaplan solve` (--plan-from file, the default) or, with serve, from
 # `spaplan serve` connected to AMASE over TCP (SPAPLAN_AMASE_RATE, default
-# 20, is the simulation's speed-up then). Exit: 0
+# 20, is the simulation's speed-up then). --sync-holds (file only) flies
+# the plan `spaplan amase-plan` makes of it: every vehicle of a synchronized
+# start holds long enough to be released together. Exit: 0
 # the check passed (flown-check), 1 it failed, 77 skipped (no AMASE build, JDK
 # or example), 2 bad arguments, other: a step failed.
 set -euo pipefail
@@ -19,13 +21,14 @@ set -euo pipefail
 abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 spaplan=$(abs "$1") build=$(abs "$2") messages=$(abs "$3") runs=$(abs "$4") work=$(abs "$5")
 shift 5
-plan_from=file holds=release margin=120
+plan_from=file holds=release margin=120 sync_holds=0
 solve_args=()
 while [ $# -gt 0 ]; do
   case $1 in
     --plan-from) plan_from=$2; shift 2 ;;
     --holds) holds=$2; shift 2 ;;
     --margin) margin=$2; shift 2 ;;
+    --sync-holds) sync_holds=1; shift ;;
     --) shift; solve_args=("$@"); break ;;
     *) echo "fly.sh: unknown option $1"; exit 2 ;;
   esac
@@ -56,6 +59,14 @@ amase_run() {
 case $plan_from in
   file)
     "$spaplan" solve "$messages" -q --deterministic -o plan.json --lmcp response.xml "${solve_args[@]}"
+    if [ "$sync_holds" = 1 ]; then
+      travel_args=()
+      for ((i = 0; i < ${#solve_args[@]}; i++)); do
+        [ "${solve_args[i]}" = --travel ] && travel_args+=(--travel "${solve_args[i + 1]}")
+      done
+      mv plan.json solved.json
+      "$spaplan" amase-plan "$messages" solved.json -o plan.json --lmcp response.xml "${travel_args[@]}"
+    fi
     # Fly until the last planned completion plus a margin.
     duration=$(flight_duration plan.json)
     "$spaplan" amase-scenario "$scenario" response.xml -o scenario.xml --duration "$duration" --holds "$holds"

@@ -30,8 +30,11 @@ struct AmaseScenarioOptions {
   // Duration, counted by AMASE from the moment it captures the waypoint
   // (up to 2 turn radii early, and early or late by whatever the legs before
   // gained or lost). Release: at its planned time: the loiter is made
-  // indefinite (Duration -1) and the command is sent again at the planned
-  // departure, from that waypoint on, without the loiters up to it.
+  // indefinite (Duration -1) and the command is sent again, from that
+  // waypoint on (TurnType FlyOver there), without the loiters up to it,
+  // half a loiter circle (pi Radius / Airspeed) before the planned
+  // departure (not before the planned arrival): the time AMASE takes to
+  // bring a circling vehicle back over the point (docs/uxas.md).
   enum class Holds { Duration, Release };
   Holds holds = Holds::Release;
 };
