@@ -22,3 +22,19 @@ spaplan_flight_cli_test(check_no_record EXIT 2
 spaplan_flight_cli_test(scenario_bad_response EXIT 2
   ARGS amase-scenario ${FLIGHT_DATA}/temporal-test-3-record.xml ${FLIGHT_DATA}/temporal-test-3-plan.json -o out.xml
   ERR_HAS "malformed XML")
+# amase-plan: the four-vehicle synchronized start (tests/amase/firefight-sync)
+# gets its holds, verified; a plan that does not verify is refused.
+spaplan_flight_cli_test(amase_plan_solve EXIT 0
+  ARGS solve ${PROJECT_SOURCE_DIR}/tests/amase/firefight-sync -q --deterministic -o firefight-sync.json)
+spaplan_flight_cli_test(amase_plan EXIT 0
+  ARGS amase-plan ${PROJECT_SOURCE_DIR}/tests/amase/firefight-sync firefight-sync.json -o firefight-sync-held.json
+       --lmcp firefight-sync-held.xml
+  ERR_HAS "sync start moved: 512.9 s -> 590.4 s")
+set_tests_properties(cli.flight.amase_plan PROPERTIES DEPENDS cli.flight.amase_plan_solve)
+spaplan_flight_cli_test(amase_plan_verify EXIT 0
+  ARGS verify ${PROJECT_SOURCE_DIR}/tests/amase/firefight-sync firefight-sync-held.json OUT_HAS "valid: bnb+sync-holds")
+set_tests_properties(cli.flight.amase_plan_verify PROPERTIES DEPENDS cli.flight.amase_plan)
+spaplan_flight_cli_test(amase_plan_invalid EXIT 1
+  ARGS amase-plan ${PROJECT_SOURCE_DIR}/tests/amase/firefight-sync ${FLIGHT_DATA}/temporal-test-3-plan.json
+       -o never.json
+  ERR_HAS "invalid plan: 15 violations")

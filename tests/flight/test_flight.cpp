@@ -6,6 +6,7 @@
 
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/flight/check.hpp"
+#include "spaplan/flight/sync_holds.hpp"
 #include "spaplan/interop/lmcp.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
@@ -214,4 +215,46 @@ TEST_CASE("an AMASE record of temporal-test-3 matches its plan", "[flight][amase
   const auto tracks = flight::flown_tracks(c.plan, frame, rec, r.time_offset);
   REQUIRE(tracks.size() == 2);
   CHECK(tracks[0].points.size() > 10);
+}
+
+TEST_CASE("amase-plan holds every vehicle of a synchronized start, the critical one included", "[flight]") {
+  const Case c = synchronized();
+  const schedule::Problem& p = *c.problem;
+  auto start_of = [](const schedule::Plan& plan, const std::string& task) {
+    for (const auto& vp : plan.vehicles)
+      for (const auto& so : vp.schedule)
+        if (so.task == task) return so;
+    FAIL("no task " << task);
+    return schedule::ScheduledObjective{};
+  };
+  const double need = flight::sync_hold_needed(c.mission->vehicle(0));
+  // 4 pi R / v: R = 20^2 / (9.80665 tan 30 deg) = 70.6 m at 20 m/s.
+  CHECK(need == Approx(4 * std::acos(-1.0) * 400 / (9.80665 * std::tan(std::acos(-1.0) / 6)) / 20));
+  const double held = std::min(start_of(c.plan, "C").loiter, start_of(c.plan, "D").loiter);
+  REQUIRE(held < need);
+  const flight::SyncHoldResult r = flight::with_sync_holds(p, c.plan);
+  CHECK(schedule::verify(p, r.plan).empty());
+  REQUIRE(r.moved.size() == 1);
+  const double delay = need - held;
+  CHECK(start_of(r.plan, "C").start == Approx(start_of(c.plan, "C").start + delay));
+  CHECK(start_of(r.plan, "D").start == Approx(start_of(c.plan, "D").start + delay));
+  CHECK(start_of(r.plan, "C").loiter >= need - 1e-9);
+  CHECK(start_of(r.plan, "D").loiter >= need - 1e-9);
+  // What comes before is unchanged.
+  CHECK(start_of(r.plan, "A").start == start_of(c.plan, "A").start);
+  CHECK(start_of(r.plan, "B").start == start_of(c.plan, "B").start);
+  CHECK(r.plan.cost > c.plan.cost);
+  CHECK(r.plan.status != schedule::Status::Optimal);
+  CHECK(r.plan.method == c.plan.method + "+sync-holds");
+  // Both vehicles hold at a stop for the whole of it (what the
+  // AutomationResponse writes as a LoiterAction).
+  for (const auto& vp : r.plan.vehicles) {
+    double longest = 0;
+    for (const interop::Stop& st : interop::stops_of(vp)) longest = std::max(longest, st.depart - st.arrive);
+    CHECK(longest >= need - 1e-6);
+  }
+  // Held long enough already: nothing moves.
+  const flight::SyncHoldResult again = flight::with_sync_holds(p, r.plan);
+  CHECK(again.moved.empty());
+  CHECK(again.plan.cost == r.plan.cost);
 }

@@ -1,6 +1,7 @@
 // AMASE files (interop/amase.hpp): a plan's commands put into a scenario,
 // and records read back.
 #include <catch2/catch.hpp>
+#include <numbers>
 #include <pugixml.hpp>
 #include <sstream>
 #include <string>
@@ -75,13 +76,27 @@ TEST_CASE("a plan's commands follow the scenario's events; holds end at their pl
   CHECK(cmds[0].first == 1.5);
   REQUIRE(cmds[0].second.waypoints[1].loiter.has_value());
   CHECK(cmds[0].second.waypoints[1].loiter->duration_ms == -1);
-  // Its release at the planned departure (1112 m at 20 m/s, then 10 s),
-  // from the hold's waypoint, without the loiter.
+  // Its release half a loiter circle (pi 100 m / 20 m/s = 15.7 s) before
+  // the planned departure, but not before the planned arrival (1112 m at
+  // 20 m/s): a hold of 10 s is released on arrival. From the hold's
+  // waypoint, without the loiter, captured by flying over it.
   const interop::LocalFrame frame(45, -121);
   const double leg = mission::distance(frame.to_local({45.0, -121}), frame.to_local({45.01, -121}));
-  CHECK(cmds[1].first == Approx(1.5 + leg / 20 + 10).margin(1e-5));
+  CHECK(cmds[1].first == Approx(1.5 + leg / 20).margin(1e-5));
   CHECK(cmds[1].second.first_waypoint == 2);
   CHECK_FALSE(cmds[1].second.waypoints[1].loiter.has_value());
+  // A hold of 60 s: released 15.7 s before its end.
+  const auto long_hold = commands_in(interop::amase_scenario_with_commands(kScenario, "s.xml", response(7, 60000), "r.xml", o).xml);
+  REQUIRE(long_hold.size() == 2);
+  CHECK(long_hold[1].first == Approx(1.5 + leg / 20 + 60 - std::numbers::pi * 100 / 20).margin(1e-5));
+  pugi::xml_document doc;
+  REQUIRE(doc.load_string(s.xml.c_str()));
+  std::vector<std::string> turns;
+  for (pugi::xml_node mc : doc.child("AMASE").child("ScenarioEventList").children("MissionCommand"))
+    for (pugi::xml_node wp : mc.child("WaypointList").children("Waypoint"))
+      if (wp.child("Number").text().as_int() == 2) turns.push_back(wp.child("TurnType").text().get());
+  // The command as written (no TurnType: AMASE's default TurnShort), the release FlyOver.
+  CHECK(turns == std::vector<std::string>{"", "FlyOver"});
 }
 
 TEST_CASE("holds left to AMASE's countdown are given in its unit, seconds", "[amase]") {
