@@ -36,11 +36,12 @@ spaplan_amase_test(firefight-duration firefight --holds duration)
 spaplan_amase_test(heatmap-temporal-dubins heatmap-temporal -- --travel dubins)
 # Four vehicles starting together (firefight with `S|(...)`, the folder
 # firefight-sync beside this file, README.md there): the plan with every
-# vehicle held for the release (`spaplan amase-plan`).
+# vehicle held for the release (`spaplan amase-plan`), the four starts
+# within 2 s (docs/uxas.md, "Synchronized starts in AMASE", says why).
 add_test(NAME amase.fly.firefight-sync
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fly.sh $<TARGET_FILE:spaplan> ${AMASE_BUILD}
                  ${CMAKE_CURRENT_SOURCE_DIR}/firefight-sync ${SPAPLAN_UXAS_RUNS}/firefight
-                 ${CMAKE_CURRENT_BINARY_DIR}/work/firefight-sync --sync-holds -- --travel dubins)
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/firefight-sync --sync-holds --tolerance 2 -- --travel dubins)
 set_tests_properties(amase.fly.firefight-sync PROPERTIES SKIP_RETURN_CODE 77 LABELS amase DEPENDS amase.build TIMEOUT 300)
 # The live link: `spaplan serve` connected to AMASE's TcpServer over TCP
 # (a free port), the simulation at 10 x real time.

@@ -4,7 +4,8 @@
 # against the plan with `spaplan flown-check`. docs/uxas.md.
 #
 #   fly.sh SPAPLAN AMASE_BUILD MESSAGES_DIR RUNS_DIR WORK [--plan-from file|serve]
-#          [--holds release|duration] [--margin S] [--sync-holds] [-- SOLVE_OPTIONS...]
+#          [--holds release|duration] [--margin S] [--sync-holds] [--tolerance S]
+#          [-- SOLVE_OPTIONS...]
 #
 # AMASE_BUILD is the output folder of build-amase.sh; RUNS_DIR holds the
 # example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
@@ -21,7 +22,7 @@ set -euo pipefail
 abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 spaplan=$(abs "$1") build=$(abs "$2") messages=$(abs "$3") runs=$(abs "$4") work=$(abs "$5")
 shift 5
-plan_from=file holds=release margin=120 sync_holds=0
+plan_from=file holds=release margin=120 sync_holds=0 tolerance=5
 solve_args=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -29,6 +30,7 @@ while [ $# -gt 0 ]; do
     --holds) holds=$2; shift 2 ;;
     --margin) margin=$2; shift 2 ;;
     --sync-holds) sync_holds=1; shift ;;
+    --tolerance) tolerance=$2; shift 2 ;;
     --) shift; solve_args=("$@"); break ;;
     *) echo "fly.sh: unknown option $1"; exit 2 ;;
   esac
@@ -109,4 +111,4 @@ check_args=()
 for ((i = 0; i < ${#solve_args[@]}; i++)); do
   [ "${solve_args[i]}" = --travel ] && check_args+=(--travel "${solve_args[i + 1]}")
 done
-"$spaplan" flown-check "$messages" plan.json record.xml --svg flown.svg "${check_args[@]}"
+"$spaplan" flown-check "$messages" plan.json record.xml --svg flown.svg --tolerance "$tolerance" "${check_args[@]}"
