@@ -77,6 +77,7 @@ struct Pending {
   std::vector<long long> entities;
   std::vector<long long> tasks;
   long long region = 0;  // its OperatingRegion (0: none)
+  std::optional<long long> unique_id;  // a UniqueAutomationRequest's RequestID
   bool waiting_logged = false;
 };
 
@@ -291,6 +292,7 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     p.number = ++m.requests;
     p.xml = xml;
     p.where = where;
+    if (type == "UniqueAutomationRequest") p.unique_id = integer_child(n, "RequestID").value_or(0);
     // The vehicles it needs (a wrapper's are in its OriginalRequest or TrialRequest).
     const pugi::xml_node list = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "EntityList"; });
     if (list) p.entities = id_list(list.parent(), "EntityList");
@@ -471,11 +473,7 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     }
     c.plan = *r.plan;
     c.t0_ms = m.live_time;
-    {
-      pugi::xml_document rq;
-      if (rq.load_string(p.xml.c_str()) && std::string(rq.document_element().name()) == "UniqueAutomationRequest")
-        c.unique_id = integer_child(rq.document_element(), "RequestID").value_or(0);
-    }
+    c.unique_id = p.unique_id;
     std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
     if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
