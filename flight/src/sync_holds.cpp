@@ -81,12 +81,17 @@ SyncHoldResult with_sync_holds(const schedule::Problem& p, const schedule::Plan&
       }
       done = si.time + delay;
       if (delay <= kEps) continue;
-      for (const Member& mb : members) {
-        schedule::VehiclePlan& vp = out.vehicles[mb.vehicle];
-        const schedule::ScheduledObjective& so = vp.schedule[mb.objective];
+      // Every objective from the instant on moves by the delay, on every
+      // vehicle (held at the entry of its first one), so whatever the spec
+      // relates among them (the start itself, later `S` and sequences)
+      // keeps its timing.
+      for (schedule::VehiclePlan& vp : out.vehicles) {
+        const auto first = std::find_if(vp.schedule.begin(), vp.schedule.end(),
+                                        [&](const schedule::ScheduledObjective& so) { return so.start >= si.time - kEps; });
+        if (first == vp.schedule.end()) continue;
         const int v = m.vehicle_index(vp.id);
-        const mission::Point entry = m.options(m.task_index(so.task), v)[so.option].entry;
-        delay_at(vp, mb.objective, entry, delay);
+        const mission::Point entry = m.options(m.task_index(first->task), v)[first->option].entry;
+        delay_at(vp, static_cast<std::size_t>(first - vp.schedule.begin()), entry, delay);
       }
       r.moved.push_back(fmt::format("{:.1f} s -> {:.1f} s (+{:.1f} s: {})", si.time, si.time + delay, delay, who));
       changed = true;

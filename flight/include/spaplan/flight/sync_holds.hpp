@@ -27,8 +27,11 @@ struct SyncHoldResult {
 
 // Delays each synchronized start of `plan` (render::sync_instants, in time
 // order) by the largest shortfall of its vehicles' holds against
-// sync_hold_needed, shifting those vehicles' later waypoints and objectives
-// by the same amount. The result is no longer optimal (status feasible,
+// sync_hold_needed, and with it every objective that starts from that
+// instant on, on every vehicle (each waits the delay at the entry of its
+// first such objective), so the timing among them is kept; what the spec
+// relates across the instant (a window, a bounded `~`) may break, which
+// the caller's verification finds. The result is no longer optimal (status feasible,
 // method "<method>+sync-holds"), with its cost recomputed; the caller
 // verifies it.
 SyncHoldResult with_sync_holds(const schedule::Problem& p, const schedule::Plan& plan);
