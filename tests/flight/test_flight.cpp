@@ -258,3 +258,26 @@ TEST_CASE("amase-plan holds every vehicle of a synchronized start, the critical 
   CHECK(again.moved.empty());
   CHECK(again.plan.cost == r.plan.cost);
 }
+
+TEST_CASE("amase-plan settles synchronized starts in time order and keeps the later ones together", "[flight]") {
+  Case c;
+  c.scenario = mission::parse_scenario_json(R"json({
+    "name": "sync2", "spec": "(A@1 || B@2) S (C@1 || D@2) S (E@1 || F@2)",
+    "vehicles": [{"id": "1", "position": [0, 0], "speed": 20}, {"id": "2", "position": [0, -3000], "speed": 20}],
+    "tasks": [{"id": "A", "kind": "point", "position": [2000, 0]}, {"id": "B", "kind": "point", "position": [2000, -1000]},
+              {"id": "C", "kind": "point", "position": [4000, 0]}, {"id": "D", "kind": "point", "position": [4000, -3000]},
+              {"id": "E", "kind": "point", "position": [6000, 0]}, {"id": "F", "kind": "point", "position": [6000, -1000]}]
+  })json");
+  solve(c);
+  const flight::SyncHoldResult r = flight::with_sync_holds(*c.problem, c.plan);
+  CHECK(schedule::verify(*c.problem, r.plan).empty());
+  const double need = flight::sync_hold_needed(c.mission->vehicle(0));
+  const std::vector<render::SyncInstant> instants = render::sync_instants(*c.problem, r.plan);
+  REQUIRE(instants.size() == 2);
+  CHECK(!r.moved.empty());
+  // Every vehicle holds at least `need` before each synchronized start.
+  for (const auto& vp : r.plan.vehicles)
+    for (const auto& so : vp.schedule)
+      if (so.task != "A" && so.task != "B") CHECK(so.loiter >= need - 1e-6);
+  CHECK(flight::with_sync_holds(*c.problem, r.plan).moved.empty());
+}
