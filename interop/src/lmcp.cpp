@@ -20,8 +20,11 @@ using mission::InputError;
 using mission::Point;
 
 constexpr double kGravity = 9.80665;  // m/s^2
-// Holds shorter than this are rounding noise of the plan's times.
-constexpr double kMinHold = 1e-6;  // s
+// A LoiterAction's Duration is whole milliseconds, and one of 0 never ends
+// in AMASE (LoiterControl ends a loiter only when its Duration is above 0):
+// a hold that rounds to under 1 ms is not written (the vehicle leaves at
+// most half a millisecond early).
+constexpr long long kMinLoiterMs = 1;
 
 long long integer_id(const std::string& id, const std::string& what) {
   errno = 0;
@@ -139,8 +142,8 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
       number_child(wp, "ClimbRate", 0);
       text_child(wp, "TurnType", "TurnShort");
       pugi::xml_node actions = wp.append_child("VehicleActionList");
-      const double hold = st.depart - st.arrive;
-      if (hold > kMinHold) {
+      const long long hold_ms = std::llround((st.depart - st.arrive) * 1000);
+      if (hold_ms >= kMinLoiterMs) {
         pugi::xml_node loiter = object(actions, "LoiterAction");
         id_list(loiter, "AssociatedTaskList", tasks);
         text_child(loiter, "LoiterType", "Circular");
@@ -148,7 +151,7 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
         number_child(loiter, "Axis", 0);
         number_child(loiter, "Length", 0);
         text_child(loiter, "Direction", "VehicleDefault");
-        integer_child(loiter, "Duration", std::llround(hold * 1000));
+        integer_child(loiter, "Duration", hold_ms);
         number_child(loiter, "Airspeed", veh->speed);
         location3d(loiter.append_child("Location"), g, veh->altitude);
       }
@@ -172,6 +175,23 @@ std::string write_automation_response(const mission::Scenario& s, const schedule
   pair("Cost", fmt::format("{}", plan.cost));
   pair("Status", schedule::to_string(plan.status));
 
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
+  return out.str();
+}
+
+std::string wrap_unique_response(const std::string& automation_response_xml, long long response_id) {
+  pugi::xml_document inner;
+  if (!inner.load_string(automation_response_xml.c_str()) ||
+      std::string(inner.document_element().name()) != "AutomationResponse") {
+    throw InputError("AutomationResponse", "expected the XML of one AutomationResponse");
+  }
+  pugi::xml_document doc;
+  pugi::xml_node unique = doc.append_child("UniqueAutomationResponse");
+  unique.append_attribute("Series").set_value("UXTASK");
+  integer_child(unique, "ResponseID", response_id);
+  unique.append_child("OriginalResponse").append_copy(inner.document_element());
+  unique.append_child("FinalStates");
   std::ostringstream out;
   doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
   return out.str();

@@ -77,6 +77,7 @@ struct Pending {
   std::vector<long long> entities;
   std::vector<long long> tasks;
   long long region = 0;  // its OperatingRegion (0: none)
+  std::optional<long long> unique_id;  // a UniqueAutomationRequest's RequestID
   bool waiting_logged = false;
 };
 
@@ -92,6 +93,9 @@ struct Current {
   std::optional<long long> t0_ms;
   std::set<std::string> lost;
   std::optional<long long> cfg_nodes;  // the UxAS cfg's NumberNodesMaximum
+  // A UniqueAutomationRequest's RequestID: answered with a
+  // UniqueAutomationResponse, as UxAS's planners answer one.
+  std::optional<long long> unique_id;
 };
 
 }  // namespace state
@@ -288,6 +292,7 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     p.number = ++m.requests;
     p.xml = xml;
     p.where = where;
+    if (type == "UniqueAutomationRequest") p.unique_id = integer_child(n, "RequestID").value_or(0);
     // The vehicles it needs (a wrapper's are in its OriginalRequest or TrialRequest).
     const pugi::xml_node list = n.find_node([](pugi::xml_node c) { return std::string(c.name()) == "EntityList"; });
     if (list) p.entities = id_list(list.parent(), "EntityList");
@@ -408,8 +413,15 @@ std::string durations_in_seconds(const std::string& xml) {
   return out.str();
 }
 
-std::string frame_response(const std::string& xml) {
+std::string frame_response(const std::string& xml, const std::optional<long long>& unique_id) {
+  if (unique_id) {
+    return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(interop::wrap_unique_response(xml, *unique_id), "UniqueAutomationResponse"),
+                                           "uxas.messages.task.UniqueAutomationResponse"));
+  }
   return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(xml, "AutomationResponse"), "afrl.cmasi.AutomationResponse"));
+}
+const char* response_word(const std::optional<long long>& unique_id) {
+  return unique_id ? "UniqueAutomationResponse" : "AutomationResponse";
 }
 
 }  // namespace
@@ -461,16 +473,17 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     }
     c.plan = *r.plan;
     c.t0_ms = m.live_time;
+    c.unique_id = p.unique_id;
     std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
     if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
-    std::string frame = frame_response(xml);
+    std::string frame = frame_response(xml, c.unique_id);
     ++counters_.responses;
-    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; AutomationResponse sent ({}/response.xml)",
-                    name, sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
-                    dir.string()));
+    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; {} sent ({}/response.xml)", name,
+                    sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
+                    response_word(c.unique_id), dir.string()));
     m.current = std::move(c);
     return frame;
   } catch (const std::exception& e) {
@@ -537,9 +550,9 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     ++counters_.responses;
-    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; AutomationResponse sent for {} vehicles", name,
-                    schedule::to_string(c.plan.status), c.plan.cost, future.vehicles.size()));
-    return frame_response(xml);
+    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; {} sent for {} vehicles", name,
+                    schedule::to_string(c.plan.status), c.plan.cost, response_word(c.unique_id), future.vehicles.size()));
+    return frame_response(xml, c.unique_id);
   } catch (const std::exception& e) {
     ++counters_.failures;
     log(fmt::format("{}: {}; nothing sent", name, e.what()));

@@ -6,6 +6,7 @@
 
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/flight/check.hpp"
+#include "spaplan/flight/sync_holds.hpp"
 #include "spaplan/interop/lmcp.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
@@ -214,4 +215,69 @@ TEST_CASE("an AMASE record of temporal-test-3 matches its plan", "[flight][amase
   const auto tracks = flight::flown_tracks(c.plan, frame, rec, r.time_offset);
   REQUIRE(tracks.size() == 2);
   CHECK(tracks[0].points.size() > 10);
+}
+
+TEST_CASE("amase-plan holds every vehicle of a synchronized start, the critical one included", "[flight]") {
+  const Case c = synchronized();
+  const schedule::Problem& p = *c.problem;
+  auto start_of = [](const schedule::Plan& plan, const std::string& task) {
+    for (const auto& vp : plan.vehicles)
+      for (const auto& so : vp.schedule)
+        if (so.task == task) return so;
+    FAIL("no task " << task);
+    return schedule::ScheduledObjective{};
+  };
+  const double need = flight::sync_hold_needed(c.mission->vehicle(0));
+  // 4 pi R / v: R = 20^2 / (9.80665 tan 30 deg) = 70.6 m at 20 m/s.
+  CHECK(need == Approx(4 * std::acos(-1.0) * 400 / (9.80665 * std::tan(std::acos(-1.0) / 6)) / 20));
+  const double held = std::min(start_of(c.plan, "C").loiter, start_of(c.plan, "D").loiter);
+  REQUIRE(held < need);
+  const flight::SyncHoldResult r = flight::with_sync_holds(p, c.plan);
+  CHECK(schedule::verify(p, r.plan).empty());
+  REQUIRE(r.moved.size() == 1);
+  const double delay = need - held;
+  CHECK(start_of(r.plan, "C").start == Approx(start_of(c.plan, "C").start + delay));
+  CHECK(start_of(r.plan, "D").start == Approx(start_of(c.plan, "D").start + delay));
+  CHECK(start_of(r.plan, "C").loiter >= need - 1e-9);
+  CHECK(start_of(r.plan, "D").loiter >= need - 1e-9);
+  // What comes before is unchanged.
+  CHECK(start_of(r.plan, "A").start == start_of(c.plan, "A").start);
+  CHECK(start_of(r.plan, "B").start == start_of(c.plan, "B").start);
+  CHECK(r.plan.cost > c.plan.cost);
+  CHECK(r.plan.status != schedule::Status::Optimal);
+  CHECK(r.plan.method == c.plan.method + "+sync-holds");
+  // Both vehicles hold at a stop for the whole of it (what the
+  // AutomationResponse writes as a LoiterAction).
+  for (const auto& vp : r.plan.vehicles) {
+    double longest = 0;
+    for (const interop::Stop& st : interop::stops_of(vp)) longest = std::max(longest, st.depart - st.arrive);
+    CHECK(longest >= need - 1e-6);
+  }
+  // Held long enough already: nothing moves.
+  const flight::SyncHoldResult again = flight::with_sync_holds(p, r.plan);
+  CHECK(again.moved.empty());
+  CHECK(again.plan.cost == r.plan.cost);
+}
+
+TEST_CASE("amase-plan settles synchronized starts in time order and keeps the later ones together", "[flight]") {
+  Case c;
+  c.scenario = mission::parse_scenario_json(R"json({
+    "name": "sync2", "spec": "(A@1 || B@2) S (C@1 || D@2) S (E@1 || F@2)",
+    "vehicles": [{"id": "1", "position": [0, 0], "speed": 20}, {"id": "2", "position": [0, -3000], "speed": 20}],
+    "tasks": [{"id": "A", "kind": "point", "position": [2000, 0]}, {"id": "B", "kind": "point", "position": [2000, -1000]},
+              {"id": "C", "kind": "point", "position": [4000, 0]}, {"id": "D", "kind": "point", "position": [4000, -3000]},
+              {"id": "E", "kind": "point", "position": [6000, 0]}, {"id": "F", "kind": "point", "position": [6000, -1000]}]
+  })json");
+  solve(c);
+  const flight::SyncHoldResult r = flight::with_sync_holds(*c.problem, c.plan);
+  CHECK(schedule::verify(*c.problem, r.plan).empty());
+  const double need = flight::sync_hold_needed(c.mission->vehicle(0));
+  const std::vector<render::SyncInstant> instants = render::sync_instants(*c.problem, r.plan);
+  REQUIRE(instants.size() == 2);
+  CHECK(!r.moved.empty());
+  // Every vehicle holds at least `need` before each synchronized start.
+  for (const auto& vp : r.plan.vehicles)
+    for (const auto& so : vp.schedule)
+      if (so.task != "A" && so.task != "B") CHECK(so.loiter >= need - 1e-6);
+  CHECK(flight::with_sync_holds(*c.problem, r.plan).moved.empty());
 }

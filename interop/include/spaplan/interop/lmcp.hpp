@@ -8,7 +8,9 @@
 // end-of-route convention). A waypoint's Speed is the speed of the leg that
 // ends there. Where the plan holds a vehicle in place (waiting for a
 // synchronized start, or the dwell of a point task) the waypoint carries a
-// LoiterAction whose Duration (ms) is the hold. docs/formats.md, "UxAS
+// LoiterAction whose Duration (ms) is the hold, never under 1 ms (a hold
+// that rounds to 0 ms is left out: AMASE never ends a loiter of Duration
+// 0). docs/formats.md, "UxAS
 // messages", has the details.
 #pragma once
 
@@ -43,6 +45,11 @@ struct LmcpOptions {
 // a vehicle or task id is not an integer (LMCP ids are int64).
 std::string write_automation_response(const mission::Scenario& s, const schedule::Plan& plan,
                                       const LmcpOptions& options = {});
+
+// A UniqueAutomationResponse (UXTASK) around an AutomationResponse's XML,
+// the answer UxAS's planners give a UniqueAutomationRequest: ResponseID is
+// the request's RequestID, OriginalResponse the response, no FinalStates.
+std::string wrap_unique_response(const std::string& automation_response_xml, long long response_id);
 
 struct LmcpLoiter {
   std::string type;
