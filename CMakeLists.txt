@@ -89,6 +89,7 @@ add_subdirectory(interop)
 add_subdirectory(render)
 add_subdirectory(flight)
 add_subdirectory(solvers)
+add_subdirectory(colgen)
 add_subdirectory(formulation)
 # Always: the CLI's `bench` and `generate` use its library; its Google
 # Benchmark targets are inside, behind SPAPLAN_BUILD_BENCH.

@@ -12,7 +12,7 @@ include(CMakePackageConfigHelpers)
 # public and private (a static library's private dependencies are still
 # linked by its users, so they are exported too). A library missing here is
 # an error of `cmake --install` ("requires target ... not in any export set").
-set(SPAPLAN_INSTALLED_LIBRARIES spec mission schedule bnb lns interop render flight solvers formulation pipeline
+set(SPAPLAN_INSTALLED_LIBRARIES spec mission schedule bnb lns interop render flight solvers colgen formulation pipeline
                                 bench replan service api)
 foreach(lib IN LISTS SPAPLAN_INSTALLED_LIBRARIES)
   set_target_properties(spaplan_${lib} PROPERTIES EXPORT_NAME ${lib})

@@ -1,0 +1,62 @@
+// A lower bound on the optimum from the LP relaxation of a set-partitioning
+// model over vehicle routes, solved by column generation (docs/algorithms.md,
+// "Column-generation bound"). Cross-vehicle timing (`.` between vehicles,
+// `S`, windows, `~`) is relaxed: the bound holds for both meanings of `.`
+// and at the vehicles' nominal speeds.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spaplan/schedule/planner.hpp"
+#include "spaplan/schedule/problem.hpp"
+#include "spaplan/schedule/timing.hpp"
+
+namespace spaplan::colgen {
+
+// Where a vehicle starts (as bnb::VehicleStart): position, earliest
+// departure, and whether its completion counts from `ready` even when it
+// flies nothing more (replanning).
+struct RouteStart {
+  mission::Point position;
+  double ready = 0;
+  bool has_flown = false;
+};
+
+struct RouteBoundOptions {
+  // Per-vehicle starts; empty = the scenario's positions and start times.
+  std::vector<RouteStart> starts;
+  // Routes to start the master with (e.g. the greedy plan); optional.
+  std::optional<schedule::Assignment> initial;
+  // A known plan cost (upper bound on the optimum): caps the minmax Z.
+  std::optional<double> upper_bound;
+  // ng-neighbourhood size (the atom itself included).
+  int ng_size = 8;
+  // Deterministic budgets: master iterations, and labels per pricing of one
+  // vehicle (past it that vehicle's round is priced by the weaker walk
+  // relaxation, which still gives a valid Lagrangian bound).
+  int max_iterations = 400;
+  long long max_labels = 400000;
+  // Negative columns added per vehicle and round, at most.
+  int columns_per_round = 8;
+};
+
+struct RouteBoundResult {
+  bool valid = false;    // a pricing round completed: `bound` is proven
+  double bound = 0;      // the best Lagrangian bound (safety margin taken off), 0 when !valid
+  double lp_value = 0;   // the last master LP objective (artificials included)
+  int iterations = 0;    // completed pricing rounds
+  long long columns = 0; // route columns in the master at the end
+  bool converged = false;  // exact pricing found no negative column: bound = LP optimum
+  std::string status;      // converged / time_limit / iteration_limit / ... (a word)
+  std::string message;     // why, when not converged
+  std::vector<double> iteration_bounds;  // the Lagrangian bound of every completed round
+};
+
+// The bound for p. Polls `stop` (flag and clock) between rounds and inside
+// pricing; a round cut short counts for nothing.
+RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions& o = {},
+                             const schedule::Termination& stop = schedule::Termination());
+
+}  // namespace spaplan::colgen

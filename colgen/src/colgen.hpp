@@ -1,0 +1,103 @@
+// The parts of the column-generation bound (docs/algorithms.md,
+// "Column-generation bound"): the per-vehicle graphs of objectives
+// (graph.cpp), the master LP and its Lagrangian bound (master.cpp), the
+// pricing by labelling over ng-routes (pricing.cpp), the loop
+// (route_bound.cpp).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spaplan/colgen/route_bound.hpp"
+
+namespace spaplan::colgen::detail {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One way for one vehicle to fly one atom.
+struct Objective {
+  int atom = -1;
+  int option = 0;
+  double dur = 0;
+  mission::Point entry, exit;
+};
+
+// What vehicle v may fly, and the leg times the timing uses
+// (Mission::travel_time at nominal speed, Dubins headings included).
+struct VehicleGraph {
+  std::vector<Objective> nodes;
+  std::vector<double> start_leg;  // from v's start to each node's entry
+  std::vector<double> leg;        // n*n: exit of i to entry of j
+  double ready = 0;
+  double empty_cost = 0;  // completion when v flies nothing
+  int max_visits = 0;     // atoms v may fly: no elementary route has more
+  int n() const { return static_cast<int>(nodes.size()); }
+  double arc(int i, int j) const { return leg[static_cast<std::size_t>(i) * nodes.size() + j]; }
+};
+
+// ng-neighbourhoods by atom: ng[a][0] == a, then the nearest atoms.
+using NgSets = std::vector<std::vector<int>>;
+
+// Builds every vehicle's graph; false when `stop` fired (flag or clock).
+bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const schedule::Termination& stop,
+                  std::vector<VehicleGraph>& out);
+NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, int size);
+
+// A column: one route of one vehicle (nodes of its graph, in order).
+struct Column {
+  int vehicle = -1;
+  std::vector<int> nodes;
+  double cost = 0;  // ready + legs + durations (empty route: empty_cost)
+};
+double route_cost(const VehicleGraph& g, const std::vector<int>& nodes);
+
+// Multipliers for one pricing round: per atom (pi), per vehicle the weight
+// of a route's cost (1 for cumulative, the normalised Z-row dual for
+// minmax).
+struct Duals {
+  std::vector<double> pi;      // by atom
+  std::vector<double> weight;  // by vehicle
+  std::vector<double> sigma;   // by vehicle: the convexity row's dual (which columns improve the LP)
+};
+
+struct PricingOutcome {
+  bool stopped = false;    // the termination fired: the round counts for nothing
+  bool exact = true;       // over the ng-routes (false: label cap, walk relaxation used)
+  double min_reduced = 0;  // a lower bound on the least reduced cost over v's routes (empty route included)
+  std::vector<Column> columns;  // negative reduced-cost routes found, best first
+};
+
+PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,
+                     const schedule::Termination& stop);
+
+// The master LP (master.cpp).
+struct Master;
+struct MasterSolve {
+  bool ok = false;
+  std::string message;
+  double objective = 0;
+  Duals duals;
+  // The non-route part of the Lagrangian bound for these duals: duals times
+  // right-hand sides plus the least reduced cost of x, y and Z over their
+  // boxes; and the sum of the magnitudes of its terms (for the margin).
+  double fixed_part = 0;
+  double magnitude = 0;
+};
+
+class MasterLp {
+ public:
+  MasterLp(const schedule::Problem& p, const std::vector<VehicleGraph>& g, std::optional<double> upper_bound);
+  ~MasterLp();
+  void add(Column c);
+  long long columns() const;
+  MasterSolve solve(const schedule::Termination& stop);
+
+ private:
+  std::unique_ptr<Master> m_;
+};
+
+}  // namespace spaplan::colgen::detail

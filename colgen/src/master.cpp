@@ -1,0 +1,206 @@
+// The master LP over route columns and the non-route part of its Lagrangian
+// bound (docs/algorithms.md, "Column-generation bound"). Rows: one
+// convexity row per vehicle; per atom, routes' visits minus x_a = 0; the
+// term's `+` structure over node variables y in [0,1] (root 1, kids of `.`,
+// `||`, `S`, `~` equal to the parent, the branches of `+` sum to it, an atom
+// leaf is x_a); minmax: route costs minus Z <= 0 per vehicle. Artificial
+// columns (cost kBigM-scaled) keep every master feasible; they are not part
+// of the problem the Lagrangian bound is taken over.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "colgen.hpp"
+#include "spaplan/solvers/milp.hpp"
+
+namespace spaplan::colgen::detail {
+
+namespace {
+
+// A static (non-route) column: its box, cost and rows.
+struct Fixed {
+  double lo = 0, hi = 1, cost = 0;
+  std::vector<solvers::Term> rows;
+};
+
+struct RowDef {
+  bool le = false;  // `<= 0`, else `= rhs`
+  double rhs = 0;
+};
+
+}  // namespace
+
+struct Master {
+  const schedule::Problem* p = nullptr;
+  const std::vector<VehicleGraph>* g = nullptr;
+  bool minmax = false;
+  int V = 0, A = 0;
+  std::optional<double> upper;
+  std::vector<Column> cols;
+  std::set<std::pair<int, std::vector<int>>> seen;
+  std::vector<RowDef> rows;  // rows[0, V): convexity; then atoms; structure; Z rows
+  int atom_row0 = 0, zrow0 = 0;
+  std::vector<Fixed> fixed;  // x_a (by atom), then y of operator nodes, then Z (minmax)
+  int z = -1;                // index of Z in `fixed`
+  double big_m = 1;
+
+  int add_row(bool le, double rhs) {
+    rows.push_back({le, rhs});
+    return static_cast<int>(rows.size()) - 1;
+  }
+  // The variable of term node t (its index in `fixed`); parent_row: the row
+  // in which it appears with coefficient +1 (-1 at the root).
+  int structure(const spec::Term& t) {
+    if (t.is_atom()) return t.atom;
+    const int me = static_cast<int>(fixed.size());
+    fixed.push_back({});
+    if (t.op == spec::Op::Alt) {
+      const int r = add_row(false, 0);
+      fixed[me].rows.push_back({r, -1});
+      for (const auto& k : t.kids) {
+        const int kv = structure(k);
+        fixed[kv].rows.push_back({r, 1});
+      }
+    } else {
+      for (const auto& k : t.kids) {
+        const int r = add_row(false, 0);
+        fixed[me].rows.push_back({r, -1});
+        const int kv = structure(k);
+        fixed[kv].rows.push_back({r, 1});
+      }
+    }
+    return me;
+  }
+};
+
+MasterLp::MasterLp(const schedule::Problem& p, const std::vector<VehicleGraph>& g, std::optional<double> upper_bound)
+    : m_(std::make_unique<Master>()) {
+  Master& M = *m_;
+  M.p = &p;
+  M.g = &g;
+  M.minmax = p.cost == mission::CostKind::Minmax;
+  M.V = static_cast<int>(g.size());
+  M.A = p.atom_count();
+  M.upper = upper_bound;
+  for (int v = 0; v < M.V; ++v) M.add_row(false, 1);
+  M.atom_row0 = static_cast<int>(M.rows.size());
+  M.fixed.resize(M.A);
+  for (int a = 0; a < M.A; ++a) {
+    M.add_row(false, 0);
+    M.fixed[a].rows.push_back({M.atom_row0 + a, -1});
+  }
+  const int root = M.structure(p.term);
+  M.fixed[root].lo = M.fixed[root].hi = 1;
+  // Atoms outside the term (none after bind) are not flown.
+  if (M.minmax) {
+    M.zrow0 = static_cast<int>(M.rows.size());
+    for (int v = 0; v < M.V; ++v) M.add_row(true, 0);
+    M.z = static_cast<int>(M.fixed.size());
+    Fixed Z;
+    Z.cost = 1;
+    Z.lo = -kInf;
+    // Every vehicle ends no earlier than its start (legs and durations are
+    // non-negative) or, flying nothing, at its empty completion.
+    for (const auto& vg : g) Z.lo = std::max(Z.lo, std::min(vg.empty_cost, vg.ready));
+    if (!std::isfinite(Z.lo)) Z.lo = 0;
+    Z.hi = kInf;
+    for (int v = 0; v < M.V; ++v) Z.rows.push_back({M.zrow0 + v, -1});
+    M.fixed.push_back(std::move(Z));
+  }
+  double sum = 0;
+  for (int a = 0; a < M.A; ++a) {
+    double worst = 0;
+    for (const auto& vg : g)
+      for (int j = 0; j < vg.n(); ++j)
+        if (vg.nodes[j].atom == a) worst = std::max(worst, std::abs(vg.ready) + vg.start_leg[j] + vg.nodes[j].dur);
+    sum += worst;
+  }
+  M.big_m = 10 * (1 + sum);
+}
+
+MasterLp::~MasterLp() = default;
+
+void MasterLp::add(Column c) {
+  if (!m_->seen.insert({c.vehicle, c.nodes}).second) return;
+  m_->cols.push_back(std::move(c));
+}
+
+long long MasterLp::columns() const { return static_cast<long long>(m_->cols.size()); }
+
+MasterSolve MasterLp::solve(const schedule::Termination& stop) {
+  const Master& M = *m_;
+  MasterSolve out;
+  solvers::MilpModel lp;
+  for (const Column& c : M.cols) lp.add_continuous(0, kInf, M.minmax ? 0.0 : c.cost);
+  const int fixed0 = lp.variable_count();
+  for (const Fixed& f : M.fixed) lp.add_continuous(f.lo, f.hi, f.cost);
+  const int art0 = lp.variable_count();
+  for (int a = 0; a < M.A; ++a) lp.add_continuous(0, kInf, M.big_m);
+  std::vector<std::vector<solvers::Term>> terms(M.rows.size());
+  for (std::size_t j = 0; j < M.cols.size(); ++j) {
+    const Column& c = M.cols[j];
+    const int var = static_cast<int>(j);
+    terms[c.vehicle].push_back({var, 1});
+    for (int node : c.nodes) terms[M.atom_row0 + (*M.g)[c.vehicle].nodes[node].atom].push_back({var, 1});
+    if (M.minmax) terms[M.zrow0 + c.vehicle].push_back({var, c.cost});
+  }
+  for (std::size_t f = 0; f < M.fixed.size(); ++f)
+    for (const auto& t : M.fixed[f].rows) terms[t.var].push_back({fixed0 + static_cast<int>(f), t.coef});
+  for (int a = 0; a < M.A; ++a) terms[M.atom_row0 + a].push_back({art0 + a, 1});
+  for (std::size_t r = 0; r < M.rows.size(); ++r)
+    lp.add_row(std::move(terms[r]), M.rows[r].le ? -kInf : M.rows[r].rhs, M.rows[r].rhs);
+  solvers::MilpOptions mo;
+  mo.time_limit = stop.time_left();
+  mo.stop_requested = [&stop] { return stop.should_stop(-1); };
+  const solvers::MilpResult res = solvers::make_clp_solver()->solve(lp, mo);
+  if (!res.ok || res.status != solvers::SolveStatus::Optimal ||
+      res.row_duals.size() != M.rows.size()) {
+    out.message = res.message.empty() ? "the master LP was not solved" : res.message;
+    return out;
+  }
+  out.ok = true;
+  out.objective = res.objective;
+  std::vector<double> pi = res.row_duals;
+  // Duals with the signs of a valid multiplier: <= rows take pi <= 0.
+  for (std::size_t r = 0; r < M.rows.size(); ++r)
+    if (M.rows[r].le) pi[r] = std::min(0.0, pi[r]);
+  Duals& d = out.duals;
+  d.pi.assign(pi.begin() + M.atom_row0, pi.begin() + M.atom_row0 + M.A);
+  d.sigma.assign(pi.begin(), pi.begin() + M.V);
+  d.weight.assign(M.V, 1.0);
+  if (M.minmax) {
+    double s = 0;
+    for (int v = 0; v < M.V; ++v) s += -pi[M.zrow0 + v];
+    // Weights summing to just under 1, so that Z's reduced cost is >= 0.
+    for (int v = 0; v < M.V; ++v) {
+      d.weight[v] = s > 0 ? -pi[M.zrow0 + v] / s * (1 - 1e-12) : (1 - 1e-12) / M.V;
+      pi[M.zrow0 + v] = -d.weight[v];
+    }
+  }
+  // Duals times right-hand sides (convexity rows apart: those are kept in
+  // the pricing's min over each vehicle's routes).
+  double fixed_part = 0, mag = 0;
+  for (std::size_t r = static_cast<std::size_t>(M.V); r < M.rows.size(); ++r) {
+    fixed_part += pi[r] * M.rows[r].rhs;
+    mag += std::abs(pi[r] * M.rows[r].rhs);
+  }
+  for (std::size_t f = 0; f < M.fixed.size(); ++f) {
+    const Fixed& F = M.fixed[f];
+    double dj = F.cost;
+    for (const auto& t : F.rows) dj -= pi[t.var] * t.coef;
+    double best;
+    if (dj >= 0)
+      best = std::isfinite(F.lo) ? dj * F.lo : (dj == 0 ? 0.0 : -kInf);
+    else
+      best = std::isfinite(F.hi) ? dj * F.hi : -kInf;
+    if (static_cast<int>(f) == M.z && dj < 0 && M.upper) best = dj * (*M.upper * (1 + 1e-9) + 1e-9);
+    fixed_part += best;
+    mag += std::abs(best);
+  }
+  out.fixed_part = fixed_part;
+  out.magnitude = mag;
+  return out;
+}
+
+}  // namespace spaplan::colgen::detail

@@ -1,0 +1,188 @@
+// Pricing: the least reduced cost over one vehicle's ng-routes with at most
+// as many visits as atoms it may fly, by labelling with dominance, and a
+// walk relaxation that bounds completions (for pruning) and stands in for
+// the labelling when it passes its label budget (docs/algorithms.md,
+// "Column-generation bound").
+#include <algorithm>
+#include <cmath>
+
+#include "colgen.hpp"
+
+namespace spaplan::colgen::detail {
+
+namespace {
+
+struct Label {
+  int node = -1;
+  int visits = 0;
+  std::uint32_t mem = 0;  // bits over ng[atom of node]
+  double cost = 0;        // reduced cost so far
+  int parent = -1;
+  bool alive = true;
+};
+
+int ng_pos(const std::vector<int>& set, int atom) {
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set[i] == atom) return static_cast<int>(i);
+  return -1;
+}
+
+// h[l * n + j]: the least reduced cost of at most l more visits after node
+// j (0: stop there), over walks that never repeat an atom twice in a row;
+// rows past `cap` are bounded by the cheapest arc per extra visit.
+struct Completion {
+  std::vector<double> h;
+  int rows = 0;
+  double cheapest = 0;  // min(0, least arc value)
+  double last_min = 0;  // min over j of the last row
+  int n = 0;
+  // Past the table: h_l(j) >= min_k h_{l-1}(k) + cheapest, by induction.
+  double at(int l, int j) const {
+    if (l < rows) return h[static_cast<std::size_t>(l) * n + j];
+    return last_min + (l - rows + 1) * cheapest;
+  }
+};
+
+Completion completions(const VehicleGraph& g, const std::vector<double>& nv, double w, int K, int cap) {
+  Completion c;
+  c.n = g.n();
+  const int n = c.n;
+  c.rows = std::max(1, std::min(K, cap + 1));
+  c.h.assign(static_cast<std::size_t>(c.rows) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (g.nodes[i].atom != g.nodes[k].atom) c.cheapest = std::min(c.cheapest, w * g.arc(i, k) + nv[k]);
+  for (int l = 1; l < c.rows; ++l)
+    for (int j = 0; j < n; ++j) {
+      double best = 0;
+      for (int k = 0; k < n; ++k)
+        if (g.nodes[j].atom != g.nodes[k].atom)
+          best = std::min(best, w * g.arc(j, k) + nv[k] + c.h[static_cast<std::size_t>(l - 1) * n + k]);
+      c.h[static_cast<std::size_t>(l) * n + j] = best;
+    }
+  for (int j = 0; j < n; ++j) c.last_min = std::min(c.last_min, c.h[static_cast<std::size_t>(c.rows - 1) * n + j]);
+  return c;
+}
+
+std::vector<int> path_of(const std::vector<Label>& all, int i) {
+  std::vector<int> nodes;
+  for (; i >= 0; i = all[i].parent) nodes.push_back(all[i].node);
+  std::reverse(nodes.begin(), nodes.end());
+  return nodes;
+}
+
+}  // namespace
+
+PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,
+                     const schedule::Termination& stop) {
+  PricingOutcome out;
+  const int n = g.n();
+  const double w = d.weight[v];
+  const double sigma = d.sigma[v];
+  const double empty = w * g.empty_cost;
+  out.min_reduced = empty;
+  if (n == 0 || g.max_visits == 0) return out;
+  const int K = g.max_visits;
+  std::vector<double> nv(n), sv(n);
+  for (int j = 0; j < n; ++j) {
+    nv[j] = w * g.nodes[j].dur - d.pi[g.nodes[j].atom];
+    sv[j] = w * (g.ready + g.start_leg[j]) + nv[j];
+  }
+  const Completion h = completions(g, nv, w, K, 64);
+  double walk = empty;
+  for (int j = 0; j < n; ++j) walk = std::min(walk, sv[j] + h.at(K - 1, j));
+
+  // Columns below sigma (the LP's price of v's convexity row) improve the
+  // master; the best `keep` are kept, and once that many are in hand the
+  // pruning threshold is the worst of them.
+  const double eps = 1e-9 * std::max(1.0, std::abs(sigma));
+  const std::size_t keep = static_cast<std::size_t>(std::max(1, o.columns_per_round));
+  std::vector<std::pair<double, int>> found;  // (reduced cost, label), best first
+  double best = empty;
+  auto threshold = [&] {
+    double t = sigma - eps;
+    if (found.size() >= keep) t = std::min(t, found.back().first);
+    return std::min(t, best);
+  };
+  auto note = [&](double c, int idx) {
+    best = std::min(best, c);
+    if (!(c < sigma - eps)) return;
+    if (found.size() >= keep && !(c < found.back().first)) return;
+    auto at = std::upper_bound(found.begin(), found.end(), std::make_pair(c, idx));
+    found.insert(at, {c, idx});
+    if (found.size() > keep) found.pop_back();
+  };
+
+  std::vector<Label> all;
+  std::vector<std::vector<int>> bucket(n);
+  std::vector<int> layer, next;
+  auto offer = [&](Label L) -> bool {
+    // Pruned: no completion of it gets below the threshold.
+    if (L.cost + h.at(K - L.visits, L.node) >= threshold()) {
+      best = std::min(best, L.cost);
+      return true;
+    }
+    auto& b = bucket[L.node];
+    for (int e : b) {
+      const Label& E = all[e];
+      if (E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0) return true;
+    }
+    const int idx = static_cast<int>(all.size());
+    for (int e : b) {
+      Label& E = all[e];
+      if (E.alive && E.visits >= L.visits && E.cost >= L.cost && (L.mem & ~E.mem) == 0) E.alive = false;
+    }
+    all.push_back(L);
+    b.push_back(idx);
+    next.push_back(idx);
+    note(L.cost, idx);
+    if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
+      out.stopped = true;
+      return false;
+    }
+    return static_cast<long long>(all.size()) <= o.max_labels;
+  };
+  bool ok = true;
+  for (int j = 0; j < n && ok; ++j) ok = offer({j, 1, 1U, sv[j], -1, true});
+  for (int l = 1; l < K && ok; ++l) {
+    layer.swap(next);
+    next.clear();
+    for (std::size_t q = 0; q < layer.size() && ok; ++q) {
+      const int li = layer[q];
+      if (!all[li].alive) continue;
+      const Label from = all[li];
+      const auto& na = ng[g.nodes[from.node].atom];
+      for (int k = 0; k < n && ok; ++k) {
+        const int b = g.nodes[k].atom;
+        const int pos = ng_pos(na, b);
+        if (pos >= 0 && ((from.mem >> pos) & 1U)) continue;
+        const auto& nb = ng[b];
+        std::uint32_t mem = 1U;
+        for (std::size_t i = 1; i < na.size(); ++i)
+          if ((from.mem >> i) & 1U) {
+            const int p = ng_pos(nb, na[i]);
+            if (p > 0) mem |= 1U << p;
+          }
+        ok = offer({k, from.visits + 1, mem, from.cost + w * g.arc(from.node, k) + nv[k], li, true});
+      }
+    }
+  }
+  if (out.stopped) return out;
+  out.exact = ok;
+  // Exact: every route was listed, or extends a dominated label, or was
+  // pruned at a threshold never below min(best, sigma - eps) (the threshold
+  // only falls); otherwise the walk relaxation bounds them all.
+  out.min_reduced = ok ? std::min(best, sigma - eps) : walk;
+  if (ok) out.min_reduced = std::min(out.min_reduced, empty);
+  for (const auto& [c, idx] : found) {
+    if (idx < 0) continue;
+    Column col;
+    col.vehicle = v;
+    col.nodes = path_of(all, idx);
+    col.cost = route_cost(g, col.nodes);
+    out.columns.push_back(std::move(col));
+  }
+  return out;
+}
+
+}  // namespace spaplan::colgen::detail

@@ -1,0 +1,141 @@
+// Property: on random small missions the column-generation bound, and the
+// Lagrangian bound of every round, never exceed enumerate's optimum, for
+// every travel model (euclid; visibility with keep-out zones; dubins with
+// headings), task kind, objective, meaning of `.`, windows and `~`, and
+// under replan-like start states (against the tree search's optimum).
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <cmath>
+#include <memory>
+
+#include "spaplan/bnb/tree_search.hpp"
+#include "spaplan/colgen/route_bound.hpp"
+#include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/testing/random_specs.hpp"
+
+using namespace spaplan;
+
+namespace {
+
+struct Owned {
+  std::unique_ptr<mission::Mission> mission;
+  schedule::Problem problem;
+};
+
+std::string task_json(int t, int side, const std::string& elig) {
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  const int dur = *rc::gen::inRange(0, 8) == 0 ? 0 : *rc::gen::inRange(1, 90);
+  const int x = coord(), y = coord();
+  switch (*rc::gen::inRange(0, 10)) {
+    case 0:
+    case 1:
+      return fmt::format(R"({{"id": "T{}", "kind": "line", "path": [[{}, {}], [{}, {}]], "duration": {}{}}})", t, x, y,
+                         coord(), coord(), std::max(dur, 1), elig);
+    case 2:
+      return fmt::format(R"({{"id": "T{}", "kind": "area", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]], )"
+                         R"("swath": 40, "duration": {}{}}})",
+                         t, x, y, x + 80, y, x + 80, y + 60, x, y + 60, std::max(dur, 1), elig);
+    default:
+      return fmt::format(R"({{"id": "T{}", "position": [{}, {}], "duration": {}{}}})", t, x, y, dur, elig);
+  }
+}
+
+// A random mission under `travel`; null when the draw is no valid scenario
+// (a point inside a zone, say).
+std::unique_ptr<Owned> draw(const std::string& travel, int max_atoms, bool may_time = true) {
+  const int side = travel == "dubins" ? 500 : 1000;
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  const int V = *rc::gen::inRange(1, 4);
+  std::string vs = "[";
+  for (int v = 0; v < V; ++v) {
+    const int x = coord(), y = coord(), speed = *rc::gen::inRange(8, 30), heading = *rc::gen::inRange(0, 360);
+    const int start = *rc::gen::inRange(0, 10) < 3 ? *rc::gen::inRange(0, 120) : 0;
+    vs += fmt::format(R"({}{{"id": "v{}", "position": [{}, {}], "speed": {}, "max_bank": {}, "start_time": {}{}}})",
+                      v ? ", " : "", v + 1, x, y, speed, *rc::gen::inRange(15, 46), start,
+                      travel == "dubins" ? fmt::format(R"(, "heading": {})", heading) : "");
+  }
+  vs += "]";
+  const int T = *rc::gen::inRange(2, 5);
+  std::vector<std::vector<int>> eligible(T);
+  std::string tasks = "[";
+  for (int t = 0; t < T; ++t) tasks += (t ? ", " : "") + task_json(t, side, testing::gen_eligibility(V, eligible[t]));
+  tasks += "]";
+  std::string zones = "[";
+  if (travel == "visibility")
+    for (int z = 0, Z = *rc::gen::inRange(1, 3); z < Z; ++z) {
+      const int x = coord(), y = coord(), w = *rc::gen::inRange(50, 300), h = *rc::gen::inRange(50, 300);
+      zones += fmt::format(R"({}{{"id": "Z{}", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]]}})", z ? ", " : "", z,
+                           x, y, x, y + h, x + w, y + h, x + w, y);
+    }
+  zones += "]";
+  const bool timed = may_time && *rc::gen::inRange(0, 3) == 0;
+  const std::string spec =
+      testing::gen_term_text(testing::gen_atoms(*rc::gen::inRange(1, max_atoms + 1), eligible), timed, 200, 40);
+  const std::string objective = *rc::gen::element<std::string>("cumulative", "minmax");
+  const std::string dot = *rc::gen::element<std::string>("completion", "assignment");
+  const std::string text = fmt::format(
+      R"({{"name": "cg", "travel": "{}", "vehicles": {}, "tasks": {}, "keep_out": {}, "spec": "{}", )"
+      R"("objective": "{}", "dot": "{}"}})",
+      travel, vs, tasks, zones, spec, objective, dot);
+  RC_LOG() << text << "\n";
+  auto o = std::make_unique<Owned>();
+  try {
+    o->mission = std::make_unique<mission::Mission>(mission::parse_scenario_json(text));
+    o->problem = schedule::bind(*o->mission, o->mission->scenario().objective, o->mission->scenario().dot);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+  return o;
+}
+
+bool below(double bound, double opt) { return bound <= opt + 1e-6 * std::max(1.0, std::abs(opt)); }
+
+void check_bound(const char* travel) {
+  auto o = draw(travel, 6);
+  RC_PRE(static_cast<bool>(o));
+  const auto& p = o->problem;
+  RC_PRE(schedule::enumerate_candidates(p) <= 20000.0);
+  schedule::EnumeratePlanner en;
+  const auto e = en.solve(p, {}, {});
+  RC_PRE(e.status == schedule::Status::Optimal);
+  const double opt = e.plan->cost;
+  const auto r = colgen::route_bound(p);
+  RC_LOG() << "optimum " << opt << " bound " << r.bound << " " << r.status << " after " << r.iterations << "\n";
+  RC_ASSERT(r.valid);
+  RC_ASSERT(below(r.bound, opt));
+  for (double b : r.iteration_bounds) RC_ASSERT(below(b, opt));
+  RC_TAG(r.converged ? "converged" : r.status);
+}
+
+void check_starts() {
+  auto o = draw("euclid", 5, false);
+  RC_PRE(static_cast<bool>(o));
+  const auto& p = o->problem;
+  colgen::RouteBoundOptions co;
+  bnb::SearchOptions so;
+  for (int v = 0; v < p.m().vehicle_count(); ++v) {
+    const mission::Point at{static_cast<double>(*rc::gen::inRange(0, 1000)),
+                            static_cast<double>(*rc::gen::inRange(0, 1000))};
+    const double ready = *rc::gen::inRange(-20, 200);
+    const bool flown = *rc::gen::arbitrary<bool>();
+    co.starts.push_back({at, ready, flown});
+    so.starts.push_back({at, ready, flown});
+  }
+  const auto sr = bnb::tree_search(p, so, {});
+  RC_PRE(sr.status == schedule::Status::Optimal && sr.timing.has_value());
+  const auto r = colgen::route_bound(p, co);
+  RC_LOG() << "optimum " << sr.timing->cost << " bound " << r.bound << "\n";
+  RC_ASSERT(r.valid);
+  RC_ASSERT(below(r.bound, sr.timing->cost));
+  for (double b : r.iteration_bounds) RC_ASSERT(below(b, sr.timing->cost));
+}
+
+}  // namespace
+
+TEST_CASE("colgen: the bound never exceeds the optimum on random missions") {
+  rc::prop("euclid", [] { check_bound("euclid"); });
+  rc::prop("visibility with zones", [] { check_bound("visibility"); });
+  rc::prop("dubins", [] { check_bound("dubins"); });
+  rc::prop("start states", [] { check_starts(); });
+}

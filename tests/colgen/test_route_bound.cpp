@@ -1,0 +1,116 @@
+// The column-generation bound on hand-made missions: equal to the optimum
+// where the relaxation is exact, below it elsewhere, valid or absent when
+// stopped.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "spaplan/bnb/tree_search.hpp"
+#include "spaplan/colgen/route_bound.hpp"
+#include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/testing/instances.hpp"
+
+using namespace spaplan;
+
+namespace {
+
+double optimum(const schedule::Problem& p) {
+  schedule::EnumeratePlanner en;
+  const auto e = en.solve(p, {}, {});
+  REQUIRE(e.status == schedule::Status::Optimal);
+  return e.plan->cost;
+}
+
+const char* kVehicles = R"([{"id": "v1", "position": [0, 0], "speed": 10},
+  {"id": "v2", "position": [1000, 0], "speed": 20}, {"id": "v3", "position": [0, 800], "speed": 15, "start_time": 12}])";
+const char* kTasks = R"([{"id": "A", "position": [300, 400], "duration": 30},
+  {"id": "B", "position": [900, 300], "duration": 10}, {"id": "C", "position": [100, 700], "duration": 0},
+  {"id": "D", "position": [500, 500], "duration": 45},
+  {"id": "L", "kind": "line", "path": [[200, 100], [600, 100]], "duration": 40}])";
+
+}  // namespace
+
+TEST_CASE("colgen: the bound equals the optimum where every vehicle has one route") {
+  for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+    // One atom per vehicle, in parallel: the LP is integral.
+    auto f = testing::make_instance(kVehicles, kTasks, "A@v1 || B@v2 || C@v3", cost);
+    const auto r = colgen::route_bound(f.problem);
+    REQUIRE(r.valid);
+    CHECK(r.converged);
+    CHECK(testing::same_cost(r.bound, optimum(f.problem)));
+    // One vehicle, a line task with two options: the cheaper direction.
+    auto g = testing::make_instance(kVehicles, kTasks, "L@v1", cost);
+    const auto s = colgen::route_bound(g.problem);
+    REQUIRE(s.valid);
+    CHECK(testing::same_cost(s.bound, optimum(g.problem)));
+    // Cumulative, a `+` between atoms of two vehicles: the cheaper branch
+    // (the cost is linear in the branch weights). Not so on one vehicle, where
+    // a route through both branches at half weight can be cheaper, nor for
+    // minmax, where half of each route can be below either one.
+    auto h = testing::make_instance(kVehicles, kTasks, "(A@v1 + D@v3) || B@v2", cost);
+    const auto t = colgen::route_bound(h.problem);
+    REQUIRE(t.valid);
+    CHECK(t.bound <= optimum(h.problem) * (1 + 1e-9));
+    if (cost == mission::CostKind::Cumulative) CHECK(testing::same_cost(t.bound, optimum(h.problem)));
+    // One vehicle flies everything in parallel: the best order (the
+    // ng-sets cover all atoms, so routes are elementary).
+    auto k = testing::make_instance(kVehicles, kTasks, "A@v1 || B@v1 || C@v1 || D@v1", cost);
+    const auto u = colgen::route_bound(k.problem);
+    REQUIRE(u.valid);
+    CHECK(u.converged);
+    CHECK(testing::same_cost(u.bound, optimum(k.problem)));
+  }
+}
+
+TEST_CASE("colgen: the bound and every iteration's bound stay below the optimum") {
+  for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+    auto f = testing::make_instance(kVehicles, kTasks, "(A || B) . (C + D) S L", cost);
+    const double opt = optimum(f.problem);
+    const auto r = colgen::route_bound(f.problem);
+    REQUIRE(r.valid);
+    CHECK(r.bound <= opt + 1e-6 * opt);
+    for (double b : r.iteration_bounds) CHECK(b <= opt + 1e-6 * opt);
+    // At least as strong as nothing, and deterministic.
+    CHECK(r.bound > 0);
+    const auto again = colgen::route_bound(f.problem);
+    CHECK(again.bound == r.bound);
+    CHECK(again.iterations == r.iterations);
+  }
+}
+
+TEST_CASE("colgen: stopped runs report a valid bound or none") {
+  auto f = testing::parallel_points(3, 14, 7, mission::CostKind::Minmax);
+  const double root = bnb::root_lower_bound(f.problem);
+  // No time at all: no completed round, nothing claimed.
+  const auto none = colgen::route_bound(f.problem, {}, schedule::Termination::time_limit(0));
+  CHECK_FALSE(none.valid);
+  CHECK(none.bound == 0);
+  // One round: the Lagrangian bound of the first duals.
+  colgen::RouteBoundOptions one;
+  one.max_iterations = 1;
+  const auto r1 = colgen::route_bound(f.problem, one);
+  CHECK(r1.iterations <= 1);
+  // The full run: no lower than any round, and far above the root bound's
+  // water level on this family.
+  const auto full = colgen::route_bound(f.problem);
+  REQUIRE(full.valid);
+  if (r1.valid) CHECK(r1.bound <= full.bound + 1e-9 * full.bound);
+  INFO("root " << root << " cg " << full.bound << " iterations " << full.iterations << " " << full.status);
+  CHECK(full.bound >= root - 1e-6 * root);
+}
+
+TEST_CASE("colgen: start states count as the tree search's do") {
+  auto f = testing::make_instance(kVehicles, kTasks, "A || B || C", mission::CostKind::Cumulative);
+  colgen::RouteBoundOptions o;
+  o.starts = {{{0, 0}, 100, true}, {{1000, 0}, 5, false}, {{0, 800}, 0, true}};
+  const auto r = colgen::route_bound(f.problem, o);
+  REQUIRE(r.valid);
+  bnb::SearchOptions so;
+  for (const auto& s : o.starts) so.starts.push_back({s.position, s.ready, s.has_flown});
+  const auto sr = bnb::tree_search(f.problem, so, {});
+  REQUIRE(sr.status == schedule::Status::Optimal);
+  CHECK(r.bound <= sr.timing->cost + 1e-6 * sr.timing->cost);
+  // v1 and v3 count from their ready times even when idle.
+  CHECK(r.bound >= 100);
+}
+
