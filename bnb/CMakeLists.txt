@@ -12,4 +12,4 @@ spaplan_add_library(bnb
   src/bnb_planner.cpp
   src/alg1_planner.cpp
 )
-target_link_libraries(spaplan_bnb PUBLIC spaplan::schedule PRIVATE fmt::fmt)
+target_link_libraries(spaplan_bnb PUBLIC spaplan::schedule PRIVATE spaplan::colgen fmt::fmt)

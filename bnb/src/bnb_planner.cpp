@@ -1,16 +1,42 @@
 // bnb: the full branch and bound (optimal when it completes).
+#include <chrono>
+
 #include "planner_util.hpp"
 #include "spaplan/bnb/planners.hpp"
+#include "spaplan/colgen/route_bound.hpp"
 
 namespace spaplan::bnb {
+
+namespace {
+
+// The share of the time left for the column-generation bound (option cg_bound).
+constexpr double kCgShare = 0.25;
+
+}  // namespace
 
 schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                         const schedule::Termination& stop) {
   SearchOptions so;
   // The option "dominance" (false) turns the dominance table off (for comparisons).
   if (auto d = o.values.get_bool("dominance")) so.dominance = *d;
+  nlohmann::json cg = nlohmann::json::object();
+  if (o.values.get_bool("cg_bound").value_or(false)) {
+    // The column-generation bound as the search's floor (docs/algorithms.md).
+    const auto t0 = std::chrono::steady_clock::now();
+    schedule::Termination cs = stop;
+    if (auto left = stop.time_left()) cs = stop | schedule::Termination::time_limit(stop.elapsed() + *left * kCgShare);
+    const colgen::RouteBoundResult r = colgen::route_bound(p, {}, cs);
+    if (r.valid) so.floor = r.bound;
+    cg = {{"cg_bound", r.valid ? nlohmann::json(r.bound) : nlohmann::json(nullptr)},
+          {"cg_status", r.status},
+          {"cg_iterations", r.iterations},
+          {"cg_columns", r.columns},
+          {"cg_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  }
   SearchResult r = tree_search(p, so, stop);
-  return detail::make_result(p, o, r.best, name(), r.call, r.status, r.lower_bound, detail::stats_json(r.stats), r.message);
+  nlohmann::json stats = detail::stats_json(r.stats);
+  for (auto it = cg.begin(); it != cg.end(); ++it) stats[it.key()] = it.value();
+  return detail::make_result(p, o, r.best, name(), r.call, r.status, r.lower_bound, stats, r.message);
 }
 
 schedule::PlannerSpecs BnbPlanner::specs() const {
@@ -25,8 +51,20 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
   dom.type = schedule::OptionType::Bool;
   dom.default_text = "true";
   dom.help = "prune nodes dominated by a stored one (false: off, for comparisons)";
-  s.options = {dom};
+  schedule::OptionSpec cgb;
+  cgb.name = "cg_bound";
+  cgb.flag = "--cg-bound";
+  cgb.type = schedule::OptionType::Bool;
+  cgb.default_text = "false";
+  cgb.help = "first compute the column-generation bound (a quarter of the time left) and stop once a plan meets it";
+  s.options = {dom, cgb};
   s.stats = detail::search_stat_specs();
+  using schedule::StatKind;
+  s.stats.push_back({"cg_bound", StatKind::Number, "the column-generation bound (option cg_bound; null: none)"});
+  s.stats.push_back({"cg_status", StatKind::Text, "how column generation ended"});
+  s.stats.push_back({"cg_iterations", StatKind::Count, "completed column-generation rounds"});
+  s.stats.push_back({"cg_columns", StatKind::Count, "route columns in the master at the end"});
+  s.stats.push_back({"cg_seconds", StatKind::Seconds, "time in column generation"});
   return s;
 }
 

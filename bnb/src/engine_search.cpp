@@ -56,6 +56,12 @@ void Engine::leaf() {
     stopped_ = true;
     stop_status_ = Status::Feasible;
   }
+  // The incumbent meets the proven floor: nothing is better (tree_search()
+  // reports it optimal).
+  if (o_.floor && !stopped_ && best_ <= *o_.floor + tol(*o_.floor)) {
+    stopped_ = true;
+    stop_status_ = Status::Feasible;
+  }
 }
 
 // Termination: the node limit only once there is an incumbent (node limit 0

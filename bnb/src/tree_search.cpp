@@ -2,6 +2,9 @@
 // (engine.hpp says which part is where).
 #include "spaplan/bnb/tree_search.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine.hpp"
 
 namespace spaplan::bnb {
@@ -17,7 +20,18 @@ SearchResult tree_search(const Problem& p, const SearchOptions& o, const schedul
     return r;
   }
   Engine e(p, o, stop);
-  return e.run();
+  SearchResult r = e.run();
+  if (!o.floor || !std::isfinite(*o.floor) || r.call != schedule::CallStatus::Ok) return r;
+  // The floor is a proven bound on the optimum: a plan meeting it is
+  // optimal, and a stopped search is bounded by it (and by its plan).
+  const double f = *o.floor;
+  if (r.timing && r.timing->cost <= f + 1e-9 * std::max(1.0, std::abs(f))) {
+    r.status = Status::Optimal;
+    r.lower_bound = r.timing->cost;
+  } else if (r.status != Status::Optimal && r.status != Status::Infeasible) {
+    r.lower_bound = std::max(r.lower_bound, r.timing ? std::min(f, r.timing->cost) : f);
+  }
+  return r;
 }
 
 namespace testing {

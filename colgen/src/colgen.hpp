@@ -69,6 +69,7 @@ struct PricingOutcome {
   bool exact = true;       // over the ng-routes (false: label cap, walk relaxation used)
   double min_reduced = 0;  // a lower bound on the least reduced cost over v's routes (empty route included)
   std::vector<Column> columns;  // negative reduced-cost routes found, best first
+  long long labels = 0;         // labels created
 };
 
 PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,

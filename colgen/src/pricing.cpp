@@ -167,6 +167,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       }
     }
   }
+  out.labels = static_cast<long long>(all.size());
   if (out.stopped) return out;
   out.exact = ok;
   // Exact: every route was listed, or extends a dominated label, or was

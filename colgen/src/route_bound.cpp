@@ -66,6 +66,11 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
       r.status = schedule::to_string(stop.reason());
       break;
     }
+    if (r.labels >= o.max_total_labels) {
+      r.status = "label_budget";
+      r.message = "the pricing used its label budget";
+      break;
+    }
     const MasterSolve ms = lp.solve(stop);
     if (!ms.ok) {
       const bool stopped = stop.should_stop(-1);
@@ -79,6 +84,7 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
     std::vector<Column> fresh;
     for (int v = 0; v < V && !stopped; ++v) {
       PricingOutcome po = price(g[v], v, ng, ms.duals, o, stop);
+      r.labels += po.labels;
       if (po.stopped) {
         stopped = true;
         break;

@@ -11,6 +11,8 @@
 
 #include "spaplan/bnb/tree_search.hpp"
 
+#include "cg_stage.hpp"
+
 namespace spaplan::formulation {
 
 namespace {
@@ -179,9 +181,10 @@ struct ExactSoFar {
 // with the best cost so far. Returns why when it proved the problem
 // infeasible with no plan in hand; otherwise updates `f`.
 std::optional<std::string> final_tree_search(const schedule::Problem& p, const schedule::Termination& work,
-                                             ExactSoFar& f, nlohmann::json& stats) {
+                                             ExactSoFar& f, std::optional<double> floor, nlohmann::json& stats) {
   bnb::SearchOptions so;
   if (f.best_timing) so.upper_bound = f.best_timing->cost;
+  so.floor = floor;
   bnb::SearchResult sr = bnb::tree_search(p, so, work);
   stats["stages"].push_back("bnb");
   stats["bnb2_status"] = schedule::status_word(sr.call, sr.status);
@@ -254,6 +257,19 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     plan.stats = stats;
     return finish(p, o, stop, std::move(plan), Status::Optimal, inc.timing->cost, "bnb", "");
   }
+  // Stage 2: the column-generation bound, seeded with the incumbent's routes
+  // (a share of the time left; without a time limit, its own deterministic
+  // budgets). It holds for both meanings of `.`.
+  std::optional<double> cg;
+  if (!external_stop(inc.status) && o.values.get_bool("cg").value_or(true))
+    cg = cg_stage(p, inc.best, inc.best ? std::optional<double>(inc.timing->cost) : std::nullopt, work, stats);
+  auto meets = [](double bound, double cost) { return bound >= cost - 1e-9 * std::max(1.0, std::abs(cost)); };
+  if (inc.best && cg && meets(*cg, inc.timing->cost)) {
+    Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
+    plan.method = name();
+    plan.stats = stats;
+    return finish(p, o, stop, std::move(plan), Status::Optimal, inc.timing->cost, "cg", "");
+  }
   if (external_stop(inc.status) || !completion) {
     if (!inc.best) {
       if (!completion)
@@ -271,16 +287,18 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     const Status st = external_stop(inc.status) ? inc.status : Status::NodeLimit;
     std::string note = completion ? "" : "exact: the MILP does not apply under assignment semantics; the tree "
                                          "search's incumbent is returned";
-    return finish(p, o, stop, std::move(plan), st, inc.lower_bound, "none", note);
+    const double lb0 = cg ? std::max(inc.lower_bound, std::min(*cg, inc.timing->cost)) : inc.lower_bound;
+    return finish(p, o, stop, std::move(plan), st, lb0, "none", note);
   }
 
   // The best plan so far and the best proven bound.
   std::optional<schedule::Assignment> best = inc.best;
   std::optional<schedule::Timing> best_timing = inc.timing;
   double lb = inc.best ? inc.lower_bound : 0.0;
+  if (cg) lb = std::max(lb, inc.best ? std::min(*cg, inc.timing->cost) : *cg);
   std::string message;
 
-  // Stage 2: the MILP, warm-started with the incumbent. With a time limit it
+  // Stage 3: the MILP, warm-started with the incumbent. With a time limit it
   // gets kMilpShare of what is left, without one kMilpNodes nodes, so that
   // the completed tree search always gets its turn.
   MilpSettings ms = milp_settings(o, work);
@@ -313,14 +331,15 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     return finish(p, o, stop, std::move(plan), Status::Optimal, mo.lower_bound, "milp", message);
   }
 
-  // Stage 3: the MILP stopped without a proof; the tree search runs to
-  // completion (or the limit), pruning with the best cost so far.
+  // Stage 4: the MILP stopped without a proof; the tree search runs to
+  // completion (or the limit), pruning with the best cost so far and
+  // stopping as soon as its plan meets the column-generation bound.
   ExactSoFar f{std::move(best), std::move(best_timing), lb, std::move(message),
                mo.failed() ? Status::Feasible : mo.status, "none"};
   const bool time_left = !work.time_left() || *work.time_left() > 0;
   if (!(mo.status == Status::Interrupted || (work.should_stop(-1) && work.reason() == Status::Interrupted)) &&
       time_left) {
-    if (std::optional<std::string> why = final_tree_search(p, work, f, stats)) {
+    if (std::optional<std::string> why = final_tree_search(p, work, f, cg, stats)) {
       SolveResult r;
       r.status = Status::Infeasible;
       r.message = std::move(*why);
@@ -378,7 +397,7 @@ std::vector<schedule::StatSpec> milp_stat_specs() {
       {"milp_bound", StatKind::Number, "Cbc's bound"},
       {"retimed_cost", StatKind::Number, "cost of Cbc's solution timed exactly"},
       {"gap", StatKind::Number, "(cost - lower_bound) / cost"},
-      {"proved_by", StatKind::Text, "what proved the bound: bnb, milp, bounds or none"}};
+      {"proved_by", StatKind::Text, "what proved the bound: bnb, milp, cg, bounds or none"}};
   for (auto& r : refine_stat_specs()) s.push_back(std::move(r));
   return s;
 }
@@ -402,7 +421,9 @@ schedule::PlannerSpecs MilpPlanner::specs() const {
 schedule::PlannerSpecs ExactPlanner::specs() const {
   schedule::PlannerSpecs s;
   s.name = "exact";
-  s.summary = "staged: the tree search within a node budget, the MILP, the tree search again with the best cost";
+  s.summary =
+      "staged: the tree search within a node budget, the column-generation bound, the MILP, the tree search again with "
+      "the best cost";
   s.exact_completion = s.exact_assignment = true;
   s.proves_infeasible = true;
   s.proves_bounds = true;
@@ -413,9 +434,16 @@ schedule::PlannerSpecs ExactPlanner::specs() const {
   budget.min = 0;
   budget.default_text = std::to_string(kNodeBudget);
   budget.help = "nodes of the first tree-search stage (deterministic, so the same input takes the same path)";
-  s.options = {budget};
+  schedule::OptionSpec cg;
+  cg.name = "cg";
+  cg.flag = "--cg";
+  cg.type = schedule::OptionType::Bool;
+  cg.default_text = "true";
+  cg.help = "run the column-generation bound stage (docs/algorithms.md, \"Column-generation bound\")";
+  s.options = {budget, cg};
   for (auto& r : refine_option_specs()) s.options.push_back(std::move(r));
   s.stats = milp_stat_specs();
+  for (auto& c : cg_stat_specs()) s.stats.push_back(std::move(c));
   s.stats.push_back({"stages", schedule::StatKind::List, "the stages run, in order"});
   s.stats.push_back({"bnb2_status", schedule::StatKind::Text, "status of the second tree search"});
   s.stats.push_back({"bnb2_nodes", schedule::StatKind::Count, "nodes of the second tree search"});

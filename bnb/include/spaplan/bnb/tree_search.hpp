@@ -27,6 +27,11 @@ struct SearchOptions {
   bool first_incumbent_only = false;
   // A known upper bound (e.g. from another method): prunes from the start.
   std::optional<double> upper_bound;
+  // A proven lower bound on the optimum of this same problem (same starts,
+  // release and synchronized start), e.g. the column-generation bound: the
+  // search stops with `optimal` as soon as its incumbent meets it, and a
+  // stopped search reports max(its bound, floor) (never above its plan).
+  std::optional<double> floor;
   // Per-vehicle start states; empty = the scenario's positions/start times.
   std::vector<VehicleStart> starts;
   // Greedy only: pick each child by its own cost, no backtracking.

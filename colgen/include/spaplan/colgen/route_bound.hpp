@@ -38,6 +38,9 @@ struct RouteBoundOptions {
   // relaxation, which still gives a valid Lagrangian bound).
   int max_iterations = 400;
   long long max_labels = 400000;
+  // Labels over the whole run: past it no further round starts (a
+  // deterministic work budget for runs without a time limit).
+  long long max_total_labels = 40'000'000;
   // Negative columns added per vehicle and round, at most.
   int columns_per_round = 8;
 };
@@ -48,6 +51,7 @@ struct RouteBoundResult {
   double lp_value = 0;   // the last master LP objective (artificials included)
   int iterations = 0;    // completed pricing rounds
   long long columns = 0; // route columns in the master at the end
+  long long labels = 0;  // labels created by the pricing, over all rounds
   bool converged = false;  // exact pricing found no negative column: bound = LP optimum
   std::string status;      // converged / time_limit / iteration_limit / ... (a word)
   std::string message;     // why, when not converged

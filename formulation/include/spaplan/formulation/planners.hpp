@@ -16,15 +16,17 @@ class MilpPlanner : public schedule::Planner {
 };
 
 // Stage 1, the tree search with a deterministic node budget; when it does
-// not finish, stage 2, the MILP warm-started with its incumbent (with a time
+// not finish, stage 2, the column-generation bound (option "cg", default
+// on; a quarter of the time left), which proves the incumbent when it meets
+// its cost; stage 3, the MILP warm-started with its incumbent (with a time
 // limit: kMilpShare of the time left; without: at most kMilpNodes nodes);
-// when that stops without a proof, stage 3, the tree search run to
-// completion (or the limit) with the best cost so far as its upper bound;
-// then the optional refinement. Completion semantics; under assignment
-// semantics only stage 1 runs. Stats: "gap" = (cost - lower_bound) / cost,
-// "proved_by" = "bnb", "milp", "bounds" (the stages' bounds meet) or "none",
-// and "stages" (the stages run). The option "node_budget" overrides
-// the budget.
+// when that stops without a proof, stage 4, the tree search run to
+// completion (or the limit) with the best cost so far as its upper bound
+// and the column-generation bound as its floor; then the optional
+// refinement. Under assignment semantics only stages 1 and 2 run. Stats:
+// "gap" = (cost - lower_bound) / cost, "proved_by" = "bnb", "milp", "cg",
+// "bounds" (the stages' bounds meet) or "none", and "stages" (the stages
+// run). The option "node_budget" overrides the budget.
 class ExactPlanner : public schedule::Planner {
  public:
   static constexpr long long kNodeBudget = 50000;
