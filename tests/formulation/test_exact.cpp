@@ -39,11 +39,13 @@ TEST_CASE("exact matches enumerate on the shipped scenarios, by either proof") {
       schedule::EnumeratePlanner e;
       auto ref = e.solve(in->problem, {}, {});
       if (ref.status != Status::Optimal) continue;
-      // The default budget (the tree search proves it) and none (the MILP does).
+      // The default budget (the tree search proves it) and none (the MILP
+      // does, with the column-generation stage off; with it on, see
+      // test_exact_cg.cpp).
       for (const char* budget : {"50000", "0"}) {
         INFO(path << " " << mission::to_string(cost) << " budget " << budget);
         ExactPlanner planner;
-        auto r = planner.solve(in->problem, with({{"node_budget", budget}}), {});
+        auto r = planner.solve(in->problem, with({{"node_budget", budget}, {"cg", "false"}}), {});
         REQUIRE(r.plan);
         CHECK(r.status == Status::Optimal);
         CHECK(r.plan->cost == Approx(ref.plan->cost).epsilon(1e-6));
@@ -129,7 +131,9 @@ TEST_CASE("exact: a MILP stopped without a proof hands over to the completed tre
   bnb::SearchResult ref = bnb::tree_search(in.problem, {}, {});
   REQUIRE(ref.status == Status::Optimal);
   ExactPlanner planner;
-  auto r = planner.solve(in.problem, with({{"node_budget", "0"}}), schedule::Termination::time_limit(6));
+  // The column-generation stage off: this is the MILP's hand-over.
+  auto r = planner.solve(in.problem, with({{"node_budget", "0"}, {"cg", "false"}}),
+                         schedule::Termination::time_limit(6));
   REQUIRE(r.plan);
   CHECK(r.status == Status::Optimal);
   CHECK(r.plan->cost == Approx(ref.timing->cost).epsilon(1e-6));
@@ -159,7 +163,7 @@ TEST_CASE("exact under assignment semantics relies on the tree search") {
   CHECK(r.status == Status::Optimal);
   CHECK(r.plan->stats["proved_by"] == "bnb");
   CHECK(r.plan->cost == Approx(ref.plan->cost).epsilon(1e-6));
-  auto none = planner.solve(in.problem, with({{"node_budget", "0"}}), {});
+  auto none = planner.solve(in.problem, with({{"node_budget", "0"}, {"cg", "false"}}), {});
   CHECK(none.status != Status::Optimal);
 }
 
