@@ -5,6 +5,8 @@
 // (route_bound.cpp).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -54,6 +56,8 @@ struct Column {
   double cost = 0;  // ready + legs + durations (empty route: empty_cost)
 };
 double route_cost(const VehicleGraph& g, const std::vector<int>& nodes);
+// Routes up to this cost count as within a cap T (a superset: rounding).
+inline double cap_limit(double T) { return T + 1e-9 * std::max(1.0, std::abs(T)); }
 
 // Multipliers for one pricing round: per atom (pi), per vehicle the weight
 // of a route's cost (1 for cumulative, the normalised Z-row dual for
@@ -62,6 +66,7 @@ struct Duals {
   std::vector<double> pi;      // by atom
   std::vector<double> weight;  // by vehicle
   std::vector<double> sigma;   // by vehicle: the convexity row's dual (which columns improve the LP)
+  double objective = 0;        // the master's LP objective (a scale for tolerances)
 };
 
 struct PricingOutcome {
@@ -72,8 +77,9 @@ struct PricingOutcome {
   long long labels = 0;         // labels created
 };
 
+// cap: only routes of cost <= cap_limit(*cap) (the feasibility master).
 PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,
-                     const schedule::Termination& stop);
+                     const schedule::Termination& stop, std::optional<double> cap = std::nullopt);
 
 // The master LP (master.cpp).
 struct Master;
@@ -95,7 +101,9 @@ class MasterLp {
   ~MasterLp();
   void add(Column c);
   long long columns() const;
-  MasterSolve solve(const schedule::Termination& stop);
+  // cap: the feasibility master at T (minmax): routes of cost <= T only,
+  // phase-1 objective (the artificials' total).
+  MasterSolve solve(const schedule::Termination& stop, std::optional<double> cap = std::nullopt);
 
  private:
   std::unique_ptr<Master> m_;

@@ -87,7 +87,8 @@ NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, i
 double route_cost(const VehicleGraph& g, const std::vector<int>& nodes) {
   if (nodes.empty()) return g.empty_cost;
   double t = g.ready + g.start_leg[nodes[0]] + g.nodes[nodes[0]].dur;
-  for (std::size_t i = 1; i < nodes.size(); ++i) t += g.arc(nodes[i - 1], nodes[i]) + g.nodes[nodes[i]].dur;
+  // Summed as the labelling sums them (a cap compares the same doubles).
+  for (std::size_t i = 1; i < nodes.size(); ++i) t = t + g.arc(nodes[i - 1], nodes[i]) + g.nodes[nodes[i]].dur;
   return t;
 }
 

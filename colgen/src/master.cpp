@@ -128,67 +128,88 @@ void MasterLp::add(Column c) {
 
 long long MasterLp::columns() const { return static_cast<long long>(m_->cols.size()); }
 
-MasterSolve MasterLp::solve(const schedule::Termination& stop) {
+MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<double> cap) {
   const Master& M = *m_;
   MasterSolve out;
+  // At a cap T (minmax): is there a cover by routes of cost <= T? Phase 1:
+  // the artificials cost 1, routes 0, no Z.
+  const bool z = M.minmax && !cap;
+  const std::size_t nrows = M.minmax && cap ? static_cast<std::size_t>(M.zrow0) : M.rows.size();
   solvers::MilpModel lp;
-  for (const Column& c : M.cols) lp.add_continuous(0, kInf, M.minmax ? 0.0 : c.cost);
-  const int fixed0 = lp.variable_count();
-  for (const Fixed& f : M.fixed) lp.add_continuous(f.lo, f.hi, f.cost);
+  std::vector<int> var_of(M.cols.size(), -1);
+  for (std::size_t j = 0; j < M.cols.size(); ++j) {
+    if (cap && !(M.cols[j].cost <= cap_limit(*cap))) continue;
+    var_of[j] = lp.add_continuous(0, kInf, cap || M.minmax ? 0.0 : M.cols[j].cost);
+  }
+  std::vector<int> fvar(M.fixed.size(), -1);
+  for (std::size_t f = 0; f < M.fixed.size(); ++f)
+    if (z || static_cast<int>(f) != M.z) fvar[f] = lp.add_continuous(M.fixed[f].lo, M.fixed[f].hi, M.fixed[f].cost);
   const int art0 = lp.variable_count();
-  for (int a = 0; a < M.A; ++a) lp.add_continuous(0, kInf, M.big_m);
-  std::vector<std::vector<solvers::Term>> terms(M.rows.size());
+  for (int a = 0; a < M.A; ++a) lp.add_continuous(0, kInf, cap ? 1.0 : M.big_m);
+  std::vector<std::vector<solvers::Term>> terms(nrows);
   for (std::size_t j = 0; j < M.cols.size(); ++j) {
     const Column& c = M.cols[j];
-    const int var = static_cast<int>(j);
+    const int var = var_of[j];
+    if (var < 0) continue;
     terms[c.vehicle].push_back({var, 1});
     for (int node : c.nodes) terms[M.atom_row0 + (*M.g)[c.vehicle].nodes[node].atom].push_back({var, 1});
-    if (M.minmax) terms[M.zrow0 + c.vehicle].push_back({var, c.cost});
+    if (z) terms[M.zrow0 + c.vehicle].push_back({var, c.cost});
   }
   for (std::size_t f = 0; f < M.fixed.size(); ++f)
-    for (const auto& t : M.fixed[f].rows) terms[t.var].push_back({fixed0 + static_cast<int>(f), t.coef});
+    if (fvar[f] >= 0)
+      for (const auto& t : M.fixed[f].rows)
+        if (static_cast<std::size_t>(t.var) < nrows) terms[t.var].push_back({fvar[f], t.coef});
   for (int a = 0; a < M.A; ++a) terms[M.atom_row0 + a].push_back({art0 + a, 1});
-  for (std::size_t r = 0; r < M.rows.size(); ++r)
+  for (std::size_t r = 0; r < nrows; ++r)
     lp.add_row(std::move(terms[r]), M.rows[r].le ? -kInf : M.rows[r].rhs, M.rows[r].rhs);
   solvers::MilpOptions mo;
   mo.time_limit = stop.time_left();
   mo.stop_requested = [&stop] { return stop.should_stop(-1); };
   const solvers::MilpResult res = solvers::make_clp_solver()->solve(lp, mo);
-  if (!res.ok || res.status != solvers::SolveStatus::Optimal ||
-      res.row_duals.size() != M.rows.size()) {
+  if (!res.ok || res.status != solvers::SolveStatus::Optimal || res.row_duals.size() != nrows) {
     out.message = res.message.empty() ? "the master LP was not solved" : res.message;
     return out;
   }
   out.ok = true;
   out.objective = res.objective;
   std::vector<double> pi = res.row_duals;
-  // Duals with the signs of a valid multiplier: <= rows take pi <= 0.
-  for (std::size_t r = 0; r < M.rows.size(); ++r)
+  // Duals with the signs of a valid multiplier: <= rows take pi <= 0; at a
+  // cap the atom rows take pi <= 1 (the artificials' reduced cost >= 0).
+  for (std::size_t r = 0; r < nrows; ++r)
     if (M.rows[r].le) pi[r] = std::min(0.0, pi[r]);
+  if (cap)
+    for (int a = 0; a < M.A; ++a) pi[M.atom_row0 + a] = std::min(1.0, pi[M.atom_row0 + a]);
   Duals& d = out.duals;
+  d.objective = res.objective;
   d.pi.assign(pi.begin() + M.atom_row0, pi.begin() + M.atom_row0 + M.A);
   d.sigma.assign(pi.begin(), pi.begin() + M.V);
-  d.weight.assign(M.V, 1.0);
-  if (M.minmax) {
+  d.weight.assign(M.V, cap ? 0.0 : 1.0);
+  if (z) {
     double s = 0;
     for (int v = 0; v < M.V; ++v) s += -pi[M.zrow0 + v];
-    // Weights summing to just under 1, so that Z's reduced cost is >= 0.
+    // Weights summing to at most (just under) 1, so that Z's reduced cost
+    // is >= 0; below 1 when Z sits at its lower bound.
+    const double scale = s > 1 - 1e-12 ? (1 - 1e-12) / s : 1.0;
     for (int v = 0; v < M.V; ++v) {
-      d.weight[v] = s > 0 ? -pi[M.zrow0 + v] / s * (1 - 1e-12) : (1 - 1e-12) / M.V;
+      d.weight[v] = -pi[M.zrow0 + v] * scale;
       pi[M.zrow0 + v] = -d.weight[v];
     }
   }
   // Duals times right-hand sides (convexity rows apart: those are kept in
-  // the pricing's min over each vehicle's routes).
+  // the pricing's min over each vehicle's routes), and the least reduced
+  // cost of every non-route variable over its box (the artificials' is 0
+  // at a cap, and they are no part of the problem otherwise).
   double fixed_part = 0, mag = 0;
-  for (std::size_t r = static_cast<std::size_t>(M.V); r < M.rows.size(); ++r) {
+  for (std::size_t r = static_cast<std::size_t>(M.V); r < nrows; ++r) {
     fixed_part += pi[r] * M.rows[r].rhs;
     mag += std::abs(pi[r] * M.rows[r].rhs);
   }
   for (std::size_t f = 0; f < M.fixed.size(); ++f) {
+    if (fvar[f] < 0) continue;
     const Fixed& F = M.fixed[f];
     double dj = F.cost;
-    for (const auto& t : F.rows) dj -= pi[t.var] * t.coef;
+    for (const auto& t : F.rows)
+      if (static_cast<std::size_t>(t.var) < nrows) dj -= pi[t.var] * t.coef;
     double best;
     if (dj >= 0)
       best = std::isfinite(F.lo) ? dj * F.lo : (dj == 0 ? 0.0 : -kInf);

@@ -17,6 +17,7 @@ struct Label {
   int visits = 0;
   std::uint32_t mem = 0;  // bits over ng[atom of node]
   double cost = 0;        // reduced cost so far
+  double real = 0;        // the route's cost so far (for a cap)
   int parent = -1;
   bool alive = true;
 };
@@ -74,12 +75,15 @@ std::vector<int> path_of(const std::vector<Label>& all, int i) {
 }  // namespace
 
 PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,
-                     const schedule::Termination& stop) {
+                     const schedule::Termination& stop, std::optional<double> cap) {
+  const double limit = cap ? cap_limit(*cap) : kInf;
   PricingOutcome out;
   const int n = g.n();
   const double w = d.weight[v];
   const double sigma = d.sigma[v];
-  const double empty = w * g.empty_cost;
+  // The empty route, unless it is over the cap (a vehicle that has flown
+  // and is ready after T): then v has no route at all.
+  const double empty = g.empty_cost <= limit ? w * g.empty_cost : kInf;
   out.min_reduced = empty;
   if (n == 0 || g.max_visits == 0) return out;
   const int K = g.max_visits;
@@ -95,7 +99,11 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   // Columns below sigma (the LP's price of v's convexity row) improve the
   // master; the best `keep` are kept, and once that many are in hand the
   // pruning threshold is the worst of them.
-  const double eps = 1e-9 * std::max(1.0, std::abs(sigma));
+  // Clp's dual feasibility tolerance is 1e-7: columns in the master may
+  // price that far below sigma.
+  // (Relative to the objective, not to sigma: degenerate duals can move
+  // large amounts between sigma and the atoms' prices.)
+  const double eps = 1e-7 + 1e-10 * std::abs(d.objective);
   const std::size_t keep = static_cast<std::size_t>(std::max(1, o.columns_per_round));
   std::vector<std::pair<double, int>> found;  // (reduced cost, label), best first
   double best = empty;
@@ -117,6 +125,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   std::vector<std::vector<int>> bucket(n);
   std::vector<int> layer, next;
   auto offer = [&](Label L) -> bool {
+    if (L.real > limit) return true;  // over the cap: no route through it is allowed
     // Pruned: no completion of it gets below the threshold.
     if (L.cost + h.at(K - L.visits, L.node) >= threshold()) {
       best = std::min(best, L.cost);
@@ -125,12 +134,14 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     auto& b = bucket[L.node];
     for (int e : b) {
       const Label& E = all[e];
-      if (E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0) return true;
+      if (E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0 && (!cap || E.real <= L.real))
+        return true;
     }
     const int idx = static_cast<int>(all.size());
     for (int e : b) {
       Label& E = all[e];
-      if (E.alive && E.visits >= L.visits && E.cost >= L.cost && (L.mem & ~E.mem) == 0) E.alive = false;
+      if (E.alive && E.visits >= L.visits && E.cost >= L.cost && (L.mem & ~E.mem) == 0 && (!cap || E.real >= L.real))
+        E.alive = false;
     }
     all.push_back(L);
     b.push_back(idx);
@@ -143,7 +154,8 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     return static_cast<long long>(all.size()) <= o.max_labels;
   };
   bool ok = true;
-  for (int j = 0; j < n && ok; ++j) ok = offer({j, 1, 1U, sv[j], -1, true});
+  for (int j = 0; j < n && ok; ++j)
+    ok = offer({j, 1, 1U, sv[j], g.ready + g.start_leg[j] + g.nodes[j].dur, -1, true});
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -163,7 +175,8 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
             const int p = ng_pos(nb, na[i]);
             if (p > 0) mem |= 1U << p;
           }
-        ok = offer({k, from.visits + 1, mem, from.cost + w * g.arc(from.node, k) + nv[k], li, true});
+        ok = offer({k, from.visits + 1, mem, from.cost + w * g.arc(from.node, k) + nv[k],
+                    from.real + g.arc(from.node, k) + g.nodes[k].dur, li, true});
       }
     }
   }

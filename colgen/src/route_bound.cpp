@@ -1,6 +1,7 @@
 // The column-generation loop: master LP, pricing per vehicle, the
-// Lagrangian bound of every completed round (docs/algorithms.md,
-// "Column-generation bound").
+// Lagrangian bound of every completed round; for minmax, then a bisection
+// over caps T on the route costs (docs/algorithms.md, "Column-generation
+// bound").
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +28,118 @@ void initial_columns(const schedule::Assignment& a, const std::vector<VehicleGra
     c.cost = route_cost(g[v], c.nodes);
     lp.add(std::move(c));
   }
+}
+
+// One round: the master, then every vehicle's pricing.
+struct Round {
+  bool done = false;  // the master was solved and every pricing completed
+  double L = -kInf;   // the Lagrangian bound, margin taken off
+  double lp = 0;
+  bool exact = true;
+  std::vector<Column> fresh;
+  std::string status, message;
+};
+
+struct Context {
+  const std::vector<VehicleGraph>& g;
+  const NgSets& ng;
+  const RouteBoundOptions& o;
+  const schedule::Termination& stop;
+  MasterLp& lp;
+  RouteBoundResult& r;
+};
+
+Round round(Context& c, std::optional<double> cap) {
+  Round out;
+  if (c.stop.should_stop(-1)) {
+    out.status = schedule::to_string(c.stop.reason());
+    return out;
+  }
+  if (c.r.labels >= c.o.max_total_labels) {
+    out.status = "label_budget";
+    out.message = "the pricing used its label budget";
+    return out;
+  }
+  const MasterSolve ms = c.lp.solve(c.stop, cap);
+  if (!ms.ok) {
+    out.status = c.stop.should_stop(-1) ? schedule::to_string(c.stop.reason()) : "lp_failed";
+    out.message = ms.message;
+    return out;
+  }
+  out.lp = ms.objective;
+  double L = ms.fixed_part, mag = ms.magnitude;
+  for (int v = 0; v < static_cast<int>(c.g.size()); ++v) {
+    PricingOutcome po = price(c.g[v], v, c.ng, ms.duals, c.o, c.stop, cap);
+    c.r.labels += po.labels;
+    if (po.stopped) {
+      // A round cut short proves nothing.
+      out.status = schedule::to_string(c.stop.reason());
+      return out;
+    }
+    out.exact = out.exact && po.exact;
+    L += po.min_reduced;
+    mag += std::abs(po.min_reduced);
+    for (auto& col : po.columns) out.fresh.push_back(std::move(col));
+  }
+  out.done = true;
+  // Floating point: the terms were summed in doubles.
+  out.L = std::isfinite(L) ? L - (1e-10 * std::max(1.0, std::abs(L)) + 1e-12 * mag) : L;
+  return out;
+}
+
+// Adds the round's columns; false (with the status set) when the run ends.
+bool advance(Context& c, Round& rd) {
+  if (rd.fresh.empty()) {
+    rd.status = rd.exact ? "converged" : "pricing_truncated";
+    if (!rd.exact) rd.message = "pricing passed its label budget and found no column; the bound is a walk relaxation's";
+    return false;
+  }
+  const long long before = c.lp.columns();
+  for (auto& col : rd.fresh) c.lp.add(std::move(col));
+  if (c.lp.columns() == before) {
+    rd.status = "stalled";
+    rd.message = "pricing returned only columns already in the master";
+    return false;
+  }
+  return true;
+}
+
+// Minmax: the largest cap T in (lo, hi) at which no cover by routes of
+// cost <= T exists is a bound (every plan's routes cost at most its
+// completions). Bisection; each T is decided by a Lagrangian bound > 0 of
+// the phase-1 master (proved: no plan ends by T) or by its LP reaching 0
+// (some fractional cover exists: T is too high to prove).
+double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
+  double proven = -kInf;
+  for (int s = 0; s < steps && hi - lo > 1e-4 * std::max(1.0, hi); ++s) {
+    const double T = 0.5 * (lo + hi);
+    bool decided = false;
+    for (int it = 0; it < c.o.max_iterations && !decided; ++it) {
+      Round rd = round(c, T);
+      if (!rd.done) {
+        note = rd.status;
+        return proven;
+      }
+      ++c.r.cap_rounds;
+      if (rd.L > 0) {  // no cover: every plan ends after T
+        proven = T;
+        lo = T;
+        decided = true;
+      } else if (!advance(c, rd)) {
+        if (rd.status != "converged" && rd.status != "stalled") {
+          note = rd.status;
+          return proven;
+        }
+        hi = T;  // the LP covers everything by T: not provable here
+        decided = true;
+      }
+    }
+    if (!decided) {
+      note = "iteration_limit";
+      return proven;
+    }
+  }
+  return proven;
 }
 
 }  // namespace
@@ -58,73 +171,39 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
     for (int j = 0; j < g[v].n(); ++j) lp.add({v, {j}, route_cost(g[v], {j})});
   }
   if (o.initial) initial_columns(*o.initial, g, lp);
+  Context c{g, ng, o, stop, lp, r};
 
   double best = -kInf;
   r.status = "iteration_limit";
   for (int it = 0; it < o.max_iterations; ++it) {
-    if (stop.should_stop(-1)) {
-      r.status = schedule::to_string(stop.reason());
-      break;
-    }
-    if (r.labels >= o.max_total_labels) {
-      r.status = "label_budget";
-      r.message = "the pricing used its label budget";
-      break;
-    }
-    const MasterSolve ms = lp.solve(stop);
-    if (!ms.ok) {
-      const bool stopped = stop.should_stop(-1);
-      r.status = stopped ? schedule::to_string(stop.reason()) : "lp_failed";
-      r.message = ms.message;
-      break;
-    }
-    r.lp_value = ms.objective;
-    double L = ms.fixed_part, mag = ms.magnitude;
-    bool exact = true, stopped = false;
-    std::vector<Column> fresh;
-    for (int v = 0; v < V && !stopped; ++v) {
-      PricingOutcome po = price(g[v], v, ng, ms.duals, o, stop);
-      r.labels += po.labels;
-      if (po.stopped) {
-        stopped = true;
-        break;
-      }
-      exact = exact && po.exact;
-      L += po.min_reduced;
-      mag += std::abs(po.min_reduced);
-      for (auto& c : po.columns) fresh.push_back(std::move(c));
-    }
-    if (stopped) {
-      // A round cut short proves nothing.
-      r.status = schedule::to_string(stop.reason());
+    Round rd = round(c, std::nullopt);
+    r.lp_value = rd.lp;
+    if (!rd.done) {
+      r.status = rd.status;
+      r.message = rd.message;
       break;
     }
     ++r.iterations;
-    // Floating point: the terms were summed in doubles.
-    if (std::isfinite(L)) {
-      L -= 1e-10 * std::max(1.0, std::abs(L)) + 1e-12 * mag;
-      r.iteration_bounds.push_back(L);
-      best = std::max(best, L);
-    } else {
-      r.iteration_bounds.push_back(L);
-    }
-    if (fresh.empty()) {
-      if (exact) {
-        r.converged = true;
-        r.status = "converged";
-      } else {
-        r.status = "pricing_truncated";
-        r.message = "pricing passed its label budget and found no column; the bound is a walk relaxation's";
-      }
+    r.iteration_bounds.push_back(rd.L);
+    best = std::max(best, rd.L);
+    if (!advance(c, rd)) {
+      r.status = rd.status;
+      r.message = rd.message;
+      r.converged = rd.status == "converged";
       break;
     }
-    const long long before = lp.columns();
-    for (auto& c : fresh) lp.add(std::move(c));
-    if (lp.columns() == before) {
-      r.status = "stalled";
-      r.message = "pricing returned only columns already in the master";
-      break;
+  }
+  if (p.cost == mission::CostKind::Minmax && o.upper_bound && o.cap_steps > 0 && std::isfinite(best) &&
+      (r.converged || r.status == "stalled")) {
+    double zlo = -kInf;
+    for (const auto& vg : g) zlo = std::max(zlo, vg.empty_cost);
+    std::string note;
+    const double T = bisect(c, std::max(best, zlo), *o.upper_bound, o.cap_steps, note);
+    if (T > best) {
+      best = T;
+      r.cap_bound = T;
     }
+    r.cap_status = note.empty() ? "done" : note;
   }
   r.columns = lp.columns();
   if (std::isfinite(best)) {

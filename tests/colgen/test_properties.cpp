@@ -100,12 +100,17 @@ void check_bound(const char* travel) {
   const auto e = en.solve(p, {}, {});
   RC_PRE(e.status == schedule::Status::Optimal);
   const double opt = e.plan->cost;
-  const auto r = colgen::route_bound(p);
+  // With the optimum as the upper bound, minmax also runs the bisection
+  // over caps (whose proofs must stay below it).
+  colgen::RouteBoundOptions co;
+  if (*rc::gen::arbitrary<bool>()) co.upper_bound = opt;
+  const auto r = colgen::route_bound(p, co);
   RC_LOG() << "optimum " << opt << " bound " << r.bound << " " << r.status << " after " << r.iterations << "\n";
   RC_ASSERT(r.valid);
   RC_ASSERT(below(r.bound, opt));
   for (double b : r.iteration_bounds) RC_ASSERT(below(b, opt));
   RC_TAG(r.converged ? "converged" : r.status);
+  if (r.cap_bound) RC_TAG("cap bound");
 }
 
 void check_starts() {
@@ -124,6 +129,7 @@ void check_starts() {
   }
   const auto sr = bnb::tree_search(p, so, {});
   RC_PRE(sr.status == schedule::Status::Optimal && sr.timing.has_value());
+  co.upper_bound = sr.timing->cost;
   const auto r = colgen::route_bound(p, co);
   RC_LOG() << "optimum " << sr.timing->cost << " bound " << r.bound << "\n";
   RC_ASSERT(r.valid);

@@ -43,6 +43,9 @@ struct RouteBoundOptions {
   long long max_total_labels = 40'000'000;
   // Negative columns added per vehicle and round, at most.
   int columns_per_round = 8;
+  // Minmax with an upper bound, after convergence: bisection steps over a
+  // cap T on route costs (0: none).
+  int cap_steps = 10;
 };
 
 struct RouteBoundResult {
@@ -55,7 +58,10 @@ struct RouteBoundResult {
   bool converged = false;  // exact pricing found no negative column: bound = LP optimum
   std::string status;      // converged / time_limit / iteration_limit / ... (a word)
   std::string message;     // why, when not converged
-  std::vector<double> iteration_bounds;  // the Lagrangian bound of every completed round
+  std::vector<double> iteration_bounds;  // the Lagrangian bound of every completed round (uncapped)
+  std::optional<double> cap_bound;       // minmax: the largest cap proven infeasible, when above them
+  std::string cap_status;                // the bisection: done, or why it stopped (empty: not run)
+  long long cap_rounds = 0;              // rounds at caps
 };
 
 // The bound for p. Polls `stop` (flag and clock) between rounds and inside
