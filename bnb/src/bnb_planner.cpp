@@ -25,7 +25,17 @@ schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedu
     const auto t0 = std::chrono::steady_clock::now();
     schedule::Termination cs = stop;
     if (auto left = stop.time_left()) cs = stop | schedule::Termination::time_limit(stop.elapsed() + *left * kCgShare);
-    const colgen::RouteBoundResult r = colgen::route_bound(p, {}, cs);
+    // Seeded with the greedy dive's plan: its routes and, for minmax, its
+    // cost as the cap bisection's upper end.
+    colgen::RouteBoundOptions ro;
+    SearchOptions dive = so;
+    dive.first_incumbent_only = true;
+    const SearchResult d = tree_search(p, dive, cs);
+    if (d.best && d.timing) {
+      ro.initial = d.best;
+      ro.upper_bound = d.timing->cost;
+    }
+    const colgen::RouteBoundResult r = colgen::route_bound(p, ro, cs);
     if (r.valid) so.floor = r.bound;
     cg = {{"cg_bound", r.valid ? nlohmann::json(r.bound) : nlohmann::json(nullptr)},
           {"cg_status", r.status},
@@ -56,7 +66,9 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
   cgb.flag = "--cg-bound";
   cgb.type = schedule::OptionType::Bool;
   cgb.default_text = "false";
-  cgb.help = "first compute the column-generation bound (a quarter of the time left) and stop once a plan meets it";
+  cgb.help =
+      "first compute the column-generation bound (seeded with the greedy plan; a quarter of the time left) and stop "
+      "once a plan meets it";
   s.options = {dom, cgb};
   s.stats = detail::search_stat_specs();
   using schedule::StatKind;
