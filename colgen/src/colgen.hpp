@@ -44,7 +44,10 @@ struct VehicleGraph {
 // ng-neighbourhoods by atom: ng[a][0] == a, then the nearest atoms.
 using NgSets = std::vector<std::vector<int>>;
 
-// Builds every vehicle's graph; false when `stop` fired (flag or clock).
+constexpr std::size_t kMaxLegs = std::size_t{16} << 20;
+
+// Builds every vehicle's graph; false when `stop` fired (flag or clock) or
+// the tables would pass kMaxLegs entries.
 bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const schedule::Termination& stop,
                   std::vector<VehicleGraph>& out);
 NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, int size);

@@ -29,6 +29,17 @@ bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const 
   std::vector<int> atoms;
   term_atoms(p.term, atoms);
   std::sort(atoms.begin(), atoms.end());
+  // The leg tables hold n^2 entries per vehicle: past kMaxLegs in all the
+  // bound is not attempted (memory, and hours of pricing).
+  std::size_t total = 0;
+  for (int v = 0; v < V; ++v) {
+    std::size_t n = 0;
+    for (int a : atoms)
+      if (std::binary_search(p.atoms[a].vehicles.begin(), p.atoms[a].vehicles.end(), v))
+        n += m.options(p.atoms[a].task, v).size();
+    total += n * n;
+  }
+  if (total > kMaxLegs) return false;
   for (int v = 0; v < V; ++v) {
     VehicleGraph& g = out[v];
     const bool given = static_cast<int>(o.starts.size()) == V;

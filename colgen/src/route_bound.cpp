@@ -159,8 +159,10 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
   }
   std::vector<VehicleGraph> g;
   if (!build_graphs(p, o, stop, g)) {
-    r.status = schedule::to_string(stop.reason());
-    r.message = "stopped while the leg tables were built";
+    const bool stopped = stop.should_stop(-1);
+    r.status = stopped ? schedule::to_string(stop.reason()) : "too_large";
+    r.message = stopped ? "stopped while the leg tables were built"
+                        : "the leg tables would pass 16M entries; no bound is attempted";
     return r;
   }
   const NgSets ng = ng_sets(p, g, o.ng_size);
