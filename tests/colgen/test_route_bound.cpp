@@ -114,3 +114,24 @@ TEST_CASE("colgen: start states count as the tree search's do") {
   CHECK(r.bound >= 100);
 }
 
+
+TEST_CASE("colgen: pricing past its label budgets still bounds (the walk relaxation)") {
+  for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax}) {
+    auto f = testing::make_instance(kVehicles, kTasks, "A || B || C || D || L", cost);
+    const double opt = optimum(f.problem);
+    colgen::RouteBoundOptions o;
+    o.max_labels = 3;  // every vehicle's labelling is cut short
+    const auto r = colgen::route_bound(f.problem, o);
+    REQUIRE(r.valid);
+    CHECK_FALSE(r.converged);
+    CHECK(r.bound <= opt * (1 + 1e-9));
+    for (double b : r.iteration_bounds) CHECK(b <= opt * (1 + 1e-9));
+    colgen::RouteBoundOptions t;
+    t.max_total_labels = 1;  // one round, then the budget is spent
+    t.upper_bound = opt;
+    const auto s = colgen::route_bound(f.problem, t);
+    CHECK(s.iterations == 1);
+    CHECK(s.status == "label_budget");
+    CHECK(s.bound <= opt * (1 + 1e-9));
+  }
+}
