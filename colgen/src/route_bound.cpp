@@ -13,6 +13,9 @@ using namespace detail;
 
 namespace {
 
+// Labels per vehicle of the quick pricing pass.
+constexpr long long kQuickLabels = 20000;
+
 // Routes of a given assignment, as columns (steps the graphs do not hold
 // are skipped: the column is then just another route).
 void initial_columns(const schedule::Assignment& a, const std::vector<VehicleGraph>& g, MasterLp& lp) {
@@ -67,15 +70,30 @@ Round round(Context& c, std::optional<double> cap) {
     return out;
   }
   out.lp = ms.objective;
-  double L = ms.fixed_part, mag = ms.magnitude;
-  for (int v = 0; v < static_cast<int>(c.g.size()); ++v) {
-    PricingOutcome po = price(c.g[v], v, c.ng, ms.duals, c.o, c.stop, cap);
-    c.r.labels += po.labels;
-    if (po.stopped) {
-      // A round cut short proves nothing.
-      out.status = schedule::to_string(c.stop.reason());
-      return out;
+  // A quick pricing first (a small label budget: its bound is the walk
+  // relaxation's where it is cut short); the full one only for the
+  // vehicles cut short, and only when the quick one found no column at all.
+  const int V = static_cast<int>(c.g.size());
+  RouteBoundOptions quick = c.o;
+  quick.max_labels = std::min(c.o.max_labels, kQuickLabels);
+  std::vector<PricingOutcome> pos(V);
+  bool any = false;
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1 && any) break;
+    for (int v = 0; v < V; ++v) {
+      if (pass == 1 && pos[v].exact) continue;
+      pos[v] = price(c.g[v], v, c.ng, ms.duals, pass == 0 ? quick : c.o, c.stop, cap);
+      c.r.labels += pos[v].labels;
+      if (pos[v].stopped) {
+        // A round cut short proves nothing.
+        out.status = schedule::to_string(c.stop.reason());
+        return out;
+      }
+      any = any || !pos[v].columns.empty();
     }
+  }
+  double L = ms.fixed_part, mag = ms.magnitude;
+  for (auto& po : pos) {
     out.exact = out.exact && po.exact;
     L += po.min_reduced;
     mag += std::abs(po.min_reduced);
