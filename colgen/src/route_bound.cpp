@@ -1,0 +1,236 @@
+// The column-generation loop: master LP, pricing per vehicle, the
+// Lagrangian bound of every completed round; for minmax, then a bisection
+// over caps T on the route costs (docs/algorithms.md, "Column-generation
+// bound").
+#include <algorithm>
+#include <cmath>
+
+#include "colgen.hpp"
+
+namespace spaplan::colgen {
+
+using namespace detail;
+
+namespace {
+
+// Labels per vehicle of the quick pricing pass.
+constexpr long long kQuickLabels = 20000;
+
+// Routes of a given assignment, as columns (steps the graphs do not hold
+// are skipped: the column is then just another route).
+void initial_columns(const schedule::Assignment& a, const std::vector<VehicleGraph>& g, MasterLp& lp) {
+  for (std::size_t v = 0; v < a.sequences.size() && v < g.size(); ++v) {
+    Column c;
+    c.vehicle = static_cast<int>(v);
+    for (const auto& s : a.sequences[v])
+      for (int j = 0; j < g[v].n(); ++j)
+        if (g[v].nodes[j].atom == s.atom && g[v].nodes[j].option == s.option) {
+          c.nodes.push_back(j);
+          break;
+        }
+    c.cost = route_cost(g[v], c.nodes);
+    lp.add(std::move(c));
+  }
+}
+
+// One round: the master, then every vehicle's pricing.
+struct Round {
+  bool done = false;  // the master was solved and every pricing completed
+  double L = -kInf;   // the Lagrangian bound, margin taken off
+  double lp = 0;
+  bool exact = true;
+  std::vector<Column> fresh;
+  std::string status, message;
+};
+
+struct Context {
+  const std::vector<VehicleGraph>& g;
+  const NgSets& ng;
+  const RouteBoundOptions& o;
+  const schedule::Termination& stop;
+  MasterLp& lp;
+  RouteBoundResult& r;
+};
+
+Round round(Context& c, std::optional<double> cap) {
+  Round out;
+  if (c.stop.should_stop(-1)) {
+    out.status = schedule::to_string(c.stop.reason());
+    return out;
+  }
+  if (c.r.labels >= c.o.max_total_labels) {
+    out.status = "label_budget";
+    out.message = "the pricing used its label budget";
+    return out;
+  }
+  const MasterSolve ms = c.lp.solve(c.stop, cap);
+  if (!ms.ok) {
+    out.status = c.stop.should_stop(-1) ? schedule::to_string(c.stop.reason()) : "lp_failed";
+    out.message = ms.message;
+    return out;
+  }
+  out.lp = ms.objective;
+  // A quick pricing first (a small label budget: its bound is the walk
+  // relaxation's where it is cut short); the full one only for the
+  // vehicles cut short, and only when the quick one found no column at all.
+  const int V = static_cast<int>(c.g.size());
+  RouteBoundOptions quick = c.o;
+  quick.max_labels = std::min(c.o.max_labels, kQuickLabels);
+  std::vector<PricingOutcome> pos(V);
+  bool any = false;
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1 && any) break;
+    for (int v = 0; v < V; ++v) {
+      if (pass == 1 && pos[v].exact) continue;
+      pos[v] = price(c.g[v], v, c.ng, ms.duals, pass == 0 ? quick : c.o, c.stop, cap);
+      c.r.labels += pos[v].labels;
+      if (pos[v].stopped) {
+        // A round cut short proves nothing.
+        out.status = schedule::to_string(c.stop.reason());
+        return out;
+      }
+      any = any || !pos[v].columns.empty();
+    }
+  }
+  double L = ms.fixed_part, mag = ms.magnitude;
+  for (auto& po : pos) {
+    out.exact = out.exact && po.exact;
+    L += po.min_reduced;
+    mag += std::abs(po.min_reduced);
+    for (auto& col : po.columns) out.fresh.push_back(std::move(col));
+  }
+  out.done = true;
+  // Floating point: the terms were summed in doubles.
+  out.L = std::isfinite(L) ? L - (1e-10 * std::max(1.0, std::abs(L)) + 1e-12 * mag) : L;
+  return out;
+}
+
+// Adds the round's columns; false (with the status set) when the run ends.
+bool advance(Context& c, Round& rd) {
+  if (rd.fresh.empty()) {
+    rd.status = rd.exact ? "converged" : "pricing_truncated";
+    if (!rd.exact) rd.message = "pricing passed its label budget and found no column; the bound is a walk relaxation's";
+    return false;
+  }
+  const long long before = c.lp.columns();
+  for (auto& col : rd.fresh) c.lp.add(std::move(col));
+  if (c.lp.columns() == before) {
+    rd.status = "stalled";
+    rd.message = "pricing returned only columns already in the master";
+    return false;
+  }
+  return true;
+}
+
+// Minmax: the largest cap T in (lo, hi) at which no cover by routes of
+// cost <= T exists is a bound (every plan's routes cost at most its
+// completions). Bisection; each T is decided by a Lagrangian bound > 0 of
+// the phase-1 master (proved: no plan ends by T) or by its LP reaching 0
+// (some fractional cover exists: T is too high to prove).
+double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
+  double proven = -kInf;
+  for (int s = 0; s < steps && hi - lo > 1e-4 * std::max(1.0, hi); ++s) {
+    const double T = 0.5 * (lo + hi);
+    bool decided = false;
+    for (int it = 0; it < c.o.max_iterations && !decided; ++it) {
+      Round rd = round(c, T);
+      if (!rd.done) {
+        note = rd.status;
+        return proven;
+      }
+      ++c.r.cap_rounds;
+      if (rd.L > 0) {  // no cover: every plan ends after T
+        proven = T;
+        lo = T;
+        decided = true;
+      } else if (!advance(c, rd)) {
+        if (rd.status != "converged" && rd.status != "stalled") {
+          note = rd.status;
+          return proven;
+        }
+        hi = T;  // the LP covers everything by T: not provable here
+        decided = true;
+      }
+    }
+    if (!decided) {
+      note = "iteration_limit";
+      return proven;
+    }
+  }
+  return proven;
+}
+
+}  // namespace
+
+RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions& o,
+                             const schedule::Termination& stop) {
+  RouteBoundResult r;
+  r.status = "not_run";
+  if (p.mission == nullptr) {
+    r.message = "the problem has no mission";
+    return r;
+  }
+  if (!o.starts.empty() && static_cast<int>(o.starts.size()) != p.m().vehicle_count()) {
+    r.status = "error";
+    r.message = "one start state per vehicle is needed";
+    return r;
+  }
+  std::vector<VehicleGraph> g;
+  if (!build_graphs(p, o, stop, g)) {
+    const bool stopped = stop.should_stop(-1);
+    r.status = stopped ? schedule::to_string(stop.reason()) : "too_large";
+    r.message = stopped ? "stopped while the leg tables were built"
+                        : "the leg tables would pass 16M entries; no bound is attempted";
+    return r;
+  }
+  const NgSets ng = ng_sets(p, g, o.ng_size);
+  MasterLp lp(p, g, o.upper_bound);
+  const int V = static_cast<int>(g.size());
+  for (int v = 0; v < V; ++v) {
+    lp.add({v, {}, g[v].empty_cost});
+    for (int j = 0; j < g[v].n(); ++j) lp.add({v, {j}, route_cost(g[v], {j})});
+  }
+  if (o.initial) initial_columns(*o.initial, g, lp);
+  Context c{g, ng, o, stop, lp, r};
+
+  double best = -kInf;
+  r.status = "iteration_limit";
+  for (int it = 0; it < o.max_iterations; ++it) {
+    Round rd = round(c, std::nullopt);
+    r.lp_value = rd.lp;
+    if (!rd.done) {
+      r.status = rd.status;
+      r.message = rd.message;
+      break;
+    }
+    ++r.iterations;
+    r.iteration_bounds.push_back(rd.L);
+    best = std::max(best, rd.L);
+    if (!advance(c, rd)) {
+      r.status = rd.status;
+      r.message = rd.message;
+      r.converged = rd.status == "converged";
+      break;
+    }
+  }
+  if (p.cost == mission::CostKind::Minmax && o.upper_bound && o.cap_steps > 0 && std::isfinite(best) &&
+      (r.converged || r.status == "stalled")) {
+    double zlo = -kInf;
+    for (const auto& vg : g) zlo = std::max(zlo, vg.empty_cost);
+    std::string note;
+    const double T = bisect(c, std::max(best, zlo), *o.upper_bound, o.cap_steps, note);
+    if (T > best) {
+      best = T;
+      r.cap_bound = T;
+    }
+    r.cap_status = note.empty() ? "done" : note;
+  }
+  r.columns = lp.columns();
+  if (std::isfinite(best)) {
+    r.valid = true;
+    r.bound = best;
+  }
+  return r;
+}
+
+}  // namespace spaplan::colgen
