@@ -169,8 +169,11 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
         const int pos = ng_pos(na, b);
         if (pos >= 0 && ((from.mem >> pos) & 1U)) continue;
         const auto& nb = ng[b];
+        // The ng memory after the step: what `from` remembers (its own atom,
+        // bit 0, included: else a -> b -> a would pass) that b's
+        // neighbourhood holds, plus b itself.
         std::uint32_t mem = 1U;
-        for (std::size_t i = 1; i < na.size(); ++i)
+        for (std::size_t i = 0; i < na.size(); ++i)
           if ((from.mem >> i) & 1U) {
             const int p = ng_pos(nb, na[i]);
             if (p > 0) mem |= 1U << p;
