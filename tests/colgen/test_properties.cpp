@@ -12,16 +12,12 @@
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/colgen/route_bound.hpp"
 #include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/testing/random_specs.hpp"
 
 using namespace spaplan;
 
 namespace {
-
-struct Owned {
-  std::unique_ptr<mission::Mission> mission;
-  schedule::Problem problem;
-};
 
 std::string task_json(int t, int side, const std::string& elig) {
   auto coord = [side] { return *rc::gen::inRange(0, side); };
@@ -43,7 +39,7 @@ std::string task_json(int t, int side, const std::string& elig) {
 
 // A random mission under `travel`; null when the draw is no valid scenario
 // (a point inside a zone, say).
-std::unique_ptr<Owned> draw(const std::string& travel, int max_atoms, bool may_time = true) {
+std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms, bool may_time = true) {
   const int side = travel == "dubins" ? 500 : 1000;
   auto coord = [side] { return *rc::gen::inRange(0, side); };
   const int V = *rc::gen::inRange(1, 4);
@@ -79,14 +75,7 @@ std::unique_ptr<Owned> draw(const std::string& travel, int max_atoms, bool may_t
       R"("objective": "{}", "dot": "{}"}})",
       travel, vs, tasks, zones, spec, objective, dot);
   RC_LOG() << text << "\n";
-  auto o = std::make_unique<Owned>();
-  try {
-    o->mission = std::make_unique<mission::Mission>(mission::parse_scenario_json(text));
-    o->problem = schedule::bind(*o->mission, o->mission->scenario().objective, o->mission->scenario().dot);
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-  return o;
+  return testing::instance_as_written(text);
 }
 
 bool below(double bound, double opt) { return bound <= opt + 1e-6 * std::max(1.0, std::abs(opt)); }

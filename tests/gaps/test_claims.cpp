@@ -26,6 +26,7 @@
 
 #include "spaplan/pipeline/registry.hpp"
 #include "spaplan/pipeline/scenario.hpp"
+#include "spaplan/testing/instances.hpp"
 #include "spaplan/testing/random_specs.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
@@ -138,23 +139,6 @@ rc::Gen<Drawn> gen_drawn(const char* travel) {
   });
 }
 
-struct Owned {
-  std::unique_ptr<mission::Mission> mission;
-  schedule::Problem problem;
-};
-
-// Null when the drawn mission is not a valid scenario (a point inside a
-// zone, say): such a draw is discarded.
-std::unique_ptr<Owned> bind_json(const std::string& text) {
-  auto o = std::make_unique<Owned>();
-  try {
-    o->mission = std::make_unique<mission::Mission>(mission::parse_scenario_json(text));
-    o->problem = schedule::bind(*o->mission, o->mission->scenario().objective, o->mission->scenario().dot);
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-  return o;
-}
 
 double tol(double x) { return 1e-6 * std::max(1.0, std::abs(x)); }
 
@@ -170,7 +154,7 @@ bool proves_infeasible(const std::string& m, mission::DotSemantics dot) {
 void check_case(const char* travel) {
   const Drawn d = *gen_drawn(travel);
   const std::string text = scenario_json(d, false);
-  auto nominal = bind_json(text);
+  auto nominal = testing::instance_as_written(text);
   RC_PRE(static_cast<bool>(nominal));  // (RapidCheck cannot print a nullptr)
   const auto& p = nominal->problem;
   RC_PRE(schedule::enumerate_candidates(p) <= 2000.0);
@@ -190,7 +174,7 @@ void check_case(const char* travel) {
   // The reference after a refinement: the optimum at maximum speeds.
   std::optional<double> opt_max;
   if (feasible) {
-    auto fast = bind_json(scenario_json(d, true));
+    auto fast = testing::instance_as_written(scenario_json(d, true));
     RC_ASSERT(static_cast<bool>(fast));
     const auto ef = en.solve(fast->problem, {}, {});
     RC_ASSERT(ef.status == Status::Optimal);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <random>
 #include <string>
@@ -38,6 +39,21 @@ inline Instance instance_from_scenario(mission::Scenario s, mission::CostKind co
 inline Instance instance_from_json(const std::string& text, mission::CostKind cost,
                                    mission::DotSemantics dot = mission::DotSemantics::Completion) {
   return instance_from_scenario(mission::parse_scenario_json(text), cost, dot);
+}
+
+// With the scenario's own objective and `.`; null when the text is not a
+// valid scenario (a random draw with a point inside a zone, say: such draws
+// are discarded).
+inline std::unique_ptr<Instance> instance_as_written(const std::string& text) {
+  auto in = std::make_unique<Instance>();
+  try {
+    in->mission = std::make_unique<mission::Mission>(mission::parse_scenario_json(text));
+    in->problem = schedule::bind(*in->mission, in->mission->scenario().objective, in->mission->scenario().dot);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+  in->name = in->mission->scenario().name;
+  return in;
 }
 
 // A scenario named "t" from its parts: vehicles and tasks as JSON array text.
