@@ -16,8 +16,8 @@
 
 namespace spaplan::colgen::detail {
 
-namespace {
-
+// (Named, not anonymous: Master, which holds them, has external linkage,
+// and a unity build would see the mismatch.)
 // A static (non-route) column: its box, cost and rows.
 struct Fixed {
   double lo = 0, hi = 1, cost = 0;
@@ -28,8 +28,6 @@ struct RowDef {
   bool le = false;  // `<= 0`, else `= rhs`
   double rhs = 0;
 };
-
-}  // namespace
 
 struct Master {
   const schedule::Problem* p = nullptr;
