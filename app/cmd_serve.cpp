@@ -36,6 +36,7 @@ CLI::Validator positive_seconds() {
 int run_serve(const ServeArgs& a) {
   service::Options o = a.o;
   o.loiter_seconds = a.holds == "seconds";
+  o.release_holds = a.holds == "release";
   o.objective = mission::cost_kind_from_string(a.objective);
   const std::string method = a.method;
   o.make_planner = [method] { return make_planner(method); };
@@ -49,8 +50,9 @@ int run_serve(const ServeArgs& a) {
   const service::Counters& c = svc.counters();
   std::cerr << fmt::format(
       "serve: stopped after {} connections: {} frames ({} bad), {} bad messages, {} skipped, {} requests, {} responses, "
-      "{} replans, {} failed\n",
-      c.connections, c.frames, c.bad_frames, c.bad_messages, c.skipped, c.requests, c.responses, c.replans, c.failures);
+      "{} replans, {} failed{}\n",
+      c.connections, c.frames, c.bad_frames, c.bad_messages, c.skipped, c.requests, c.responses, c.replans, c.failures,
+      c.releases > 0 ? fmt::format(", {} releases sent", c.releases) : "");
   return rc == 0 && interrupted().load() ? kInterrupted : rc;
 }
 
@@ -83,10 +85,14 @@ void add_serve_command(CLI::App& app, Runner& run) {
   cmd->add_option("--node-limit", a->o.node_limit, "Also stop each search after N nodes (repeatable answers)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--holds", a->holds,
-                  "Unit of LoiterAction Durations sent: ms (CMASI, as UxAS) or seconds (what AMASE's LoiterControl "
-                  "counts; use it when AMASE flies the plans)")
-      ->check(CLI::IsMember({"ms", "seconds"}))
+                  "How holds are sent: LoiterAction Durations in ms (CMASI, as UxAS) or in seconds (what AMASE's "
+                  "LoiterControl counts), or release: indefinite loiters, each ended by its command sent again at "
+                  "its planned time by the simulator's clock (for AMASE, as amase-scenario --holds release)")
+      ->check(CLI::IsMember({"ms", "seconds", "release"}))
       ->capture_default_str();
+  cmd->add_flag("--sync-holds", a->o.sync_holds,
+                "Hold every vehicle of each synchronized start long enough for AMASE to start them together, as "
+                "amase-plan does (the held plan is verified; if it fails, the plan without holds is sent)");
   cmd->add_option("--work-dir", a->o.work_dir, "Where each request's messages, plan and response are kept "
                                              "(default: a spaplan-serve folder in the temporary directory)");
   cmd->add_option("--retry-max", a->o.retry_max, "Longest wait between reconnection attempts, seconds")

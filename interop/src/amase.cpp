@@ -132,6 +132,26 @@ void add_releases(const std::string& name, pugi::xml_node mc, double at, pugi::x
   }
 }
 
+// The MissionCommands of a response (an AutomationResponse or bare
+// MissionCommands) among `top`, its top-level elements (of f's document or
+// of a copy of it).
+std::vector<pugi::xml_node> mission_commands(const xml::File& f, const std::vector<pugi::xml_node>& top) {
+  std::vector<pugi::xml_node> commands;
+  for (pugi::xml_node n : top) {
+    const std::string type = n.name();
+    if (type == "MissionCommand") {
+      commands.push_back(n);
+    } else if (type == "AutomationResponse") {
+      if (pugi::xml_node list = xml::File::find(n, "MissionCommandList"))
+        for (pugi::xml_node mc : list.children("MissionCommand")) commands.push_back(mc);
+    } else {
+      f.fail(n, "expected an AutomationResponse or a MissionCommand");
+    }
+  }
+  if (commands.empty()) throw InputError(f.display(), "no MissionCommand to fly");
+  return commands;
+}
+
 }  // namespace
 
 AmaseScenario amase_scenario_with_commands(const std::string& scenario_xml, const std::string& scenario_name,
@@ -155,19 +175,7 @@ AmaseScenario amase_scenario_with_commands(const std::string& scenario_xml, cons
   if (!std::isfinite(at)) throw InputError("--command-time", "expected a finite number of seconds");
 
   const xml::File response = xml::File::parse(response_xml, response_name);
-  std::vector<pugi::xml_node> commands;
-  for (pugi::xml_node n : response.messages()) {
-    const std::string type = n.name();
-    if (type == "MissionCommand") {
-      commands.push_back(n);
-    } else if (type == "AutomationResponse") {
-      if (pugi::xml_node list = xml::File::find(n, "MissionCommandList"))
-        for (pugi::xml_node mc : list.children("MissionCommand")) commands.push_back(mc);
-    } else {
-      response.fail(n, "expected an AutomationResponse or a MissionCommand");
-    }
-  }
-  if (commands.empty()) throw InputError(response_name, "no MissionCommand to fly");
+  const std::vector<pugi::xml_node> commands = mission_commands(response, response.messages());
 
   pugi::xml_document out;
   out.reset(scenario.doc());
@@ -210,6 +218,32 @@ AmaseScenario amase_scenario_with_commands(const std::string& scenario_xml, cons
   out.save(text, "  ", pugi::format_indent, pugi::encoding_utf8);
   result.xml = text.str();
   return result;
+}
+
+AmaseReleasedResponse amase_release_commands(const std::string& response_xml, const std::string& response_name) {
+  const xml::File response = xml::File::parse(response_xml, response_name);
+  pugi::xml_document out;
+  out.reset(response.doc());
+  std::vector<pugi::xml_node> top;
+  for (pugi::xml_node n : out.children())
+    if (n.type() == pugi::node_element) top.push_back(n);
+  pugi::xml_document scratch;
+  std::vector<Event> events;
+  // The copy has the original's structure: its errors are reported against
+  // the original (a bad element fails before anything is rewritten).
+  mission_commands(response, response.messages());
+  for (pugi::xml_node mc : mission_commands(response, top)) add_releases(response_name, mc, 0, scratch, events);
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+  AmaseReleasedResponse r;
+  std::ostringstream text;
+  out.save(text, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
+  r.response = text.str();
+  for (const Event& ev : events) {
+    std::ostringstream mc;
+    ev.node.print(mc, "  ", pugi::format_indent, pugi::encoding_utf8);
+    r.releases.push_back({ev.time, ev.node.child("VehicleID").text().as_llong(), mc.str()});
+  }
+  return r;
 }
 
 namespace {

@@ -22,6 +22,7 @@
 #include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/service/service.hpp"
+#include "responses.hpp"
 #include "spaplan/spec/parser.hpp"
 
 namespace spaplan::service {
@@ -96,36 +97,18 @@ struct Current {
   // A UniqueAutomationRequest's RequestID: answered with a
   // UniqueAutomationResponse, as UxAS's planners answer one.
   std::optional<long long> unique_id;
+  // Releases still to send (release_holds), by time: plan time (s), the
+  // vehicle, the framed MissionCommand.
+  std::vector<detail::Release> releases;
 };
 
 }  // namespace state
 
 using state::Current;
 using state::Pending;
-
-namespace {
-
-// The part of a plan from time `at` on: each vehicle's waypoints from `at`
-// (one past its last waypoint holds there). Every vehicle that flies gets
-// a command, also one with nothing new, so that none keeps flying an old
-// command to objectives the replan gave to another. Lost vehicles and
-// vehicles without waypoints get none.
-schedule::Plan future_of(const schedule::Plan& p, double at, const std::set<std::string>& lost) {
-  schedule::Plan f = p;
-  f.vehicles.clear();
-  for (const schedule::VehiclePlan& vp : p.vehicles) {
-    if (lost.count(vp.id) || vp.waypoints.empty()) continue;
-    schedule::VehiclePlan v = vp;
-    v.waypoints.clear();
-    for (const schedule::Waypoint& w : vp.waypoints)
-      if (w.t >= at - 1e-9) v.waypoints.push_back(w);
-    if (v.waypoints.empty()) v.waypoints.push_back(vp.waypoints.back());
-    f.vehicles.push_back(std::move(v));
-  }
-  return f;
-}
-
-}  // namespace
+using detail::frame_response;
+using detail::future_of;
+using detail::response_word;
 
 struct Service::Impl {
   Options o;
@@ -234,6 +217,7 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     return {};
   }
   const pugi::xml_node n = doc.document_element();
+  std::vector<std::string> out;  // releases now due, then answers
   auto keep = [&](const std::string& kind, const char* id_field) {
     const auto id = integer_child(n, id_field);
     if (!id) {
@@ -253,6 +237,7 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
         m.state_time[*id] = t;
         m.live_time = std::max(m.live_time.value_or(t), t);
         if (m.current && !m.current->t0_ms) m.current->t0_ms = t;
+        out = due_releases();
       }
       // The simulator's word that a command was taken up.
       const long long cmd = integer_child(n, "CurrentCommand").value_or(0);
@@ -314,7 +299,31 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
     ++counters_.skipped;
     return {};
   }
-  return m.pending.empty() ? std::vector<std::string>{} : answer_pending();
+  if (!m.pending.empty())
+    for (std::string& a : answer_pending()) out.push_back(std::move(a));
+  return out;
+}
+
+// The releases whose time the simulator's clock has reached (the latest
+// AirVehicleState Time heard, against the time the plan was sent): each is
+// sent on the first state at or after its time, so up to one state interval
+// late (AMASE sends 2 states a second per vehicle), the same for releases
+// due together.
+std::vector<std::string> Service::due_releases() {
+  Impl& m = *impl_;
+  std::vector<std::string> out;
+  if (!m.current || !m.current->t0_ms || !m.live_time || m.current->releases.empty()) return out;
+  const double now = static_cast<double>(*m.live_time - *m.current->t0_ms) / 1000.0;
+  std::vector<detail::Release>& rs = m.current->releases;
+  std::size_t k = 0;
+  for (; k < rs.size() && rs[k].at <= now + 1e-9; ++k) {
+    out.push_back(std::move(rs[k].frame));
+    ++counters_.releases;
+    log(fmt::format("request {}: vehicle {} released at {:.1f} s (due {:.1f} s)", m.current->request, rs[k].vehicle, now,
+                    rs[k].at));
+  }
+  rs.erase(rs.begin(), rs.begin() + static_cast<std::ptrdiff_t>(k));
+  return out;
 }
 
 // Requests are answered in the order they came, each once every vehicle it
@@ -388,41 +397,6 @@ void write_text(const fs::path& p, const std::string& text) {
   if (!out) throw mission::InputError(p.string(), "cannot write");
 }
 
-// LoiterAction Durations from milliseconds to whole seconds (for AMASE);
-// a negative one (loiter until told) stays. AMASE ends a loiter only when
-// its Duration is above 0, so a hold that rounds to 0 s would never end:
-// it is dropped (off by under half a second, AMASE's resolution).
-std::string durations_in_seconds(const std::string& xml) {
-  pugi::xml_document doc;
-  if (!doc.load_string(xml.c_str())) throw std::logic_error("the AutomationResponse XML does not parse");
-  std::vector<pugi::xml_node> drop;
-  for (pugi::xpath_node x : doc.select_nodes("//LoiterAction/Duration")) {
-    pugi::xml_text t = x.node().text();
-    const long long ms = t.as_llong();
-    if (ms < 0) continue;
-    const long long sec = std::llround(static_cast<double>(ms) / 1000.0);
-    if (sec == 0) {
-      drop.push_back(x.node().parent());
-    } else {
-      t.set(sec);
-    }
-  }
-  for (pugi::xml_node loiter : drop) loiter.parent().remove_child(loiter);
-  std::ostringstream out;
-  doc.save(out, "  ", pugi::format_indent | pugi::format_no_declaration, pugi::encoding_utf8);
-  return out.str();
-}
-
-std::string frame_response(const std::string& xml, const std::optional<long long>& unique_id) {
-  if (unique_id) {
-    return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(interop::wrap_unique_response(xml, *unique_id), "UniqueAutomationResponse"),
-                                           "uxas.messages.task.UniqueAutomationResponse"));
-  }
-  return lmcp::sentinel(lmcp::lmcp_frame(lmcp::pack(xml, "AutomationResponse"), "afrl.cmasi.AutomationResponse"));
-}
-const char* response_word(const std::optional<long long>& unique_id) {
-  return unique_id ? "UniqueAutomationResponse" : "AutomationResponse";
-}
 
 }  // namespace
 
@@ -472,18 +446,30 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
       return std::nullopt;
     }
     c.plan = *r.plan;
+    if (m.o.sync_holds) {
+      c.plan = detail::with_verified_sync_holds(*c.problem, c.plan, name, [this](const std::string& l) { log(l); });
+    } else if (const std::size_t n = detail::sync_start_count(*c.problem, c.plan); n > 0) {
+      log(fmt::format("{}: note: {} synchronized start(s) sent without AMASE's sync holds (--sync-holds)", name, n));
+    }
     c.t0_ms = m.live_time;
     c.unique_id = p.unique_id;
     std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
-    if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
+    if (m.o.release_holds) {
+      detail::Released rel = detail::with_releases(xml, name);
+      xml = std::move(rel.xml);
+      c.releases = std::move(rel.releases);
+    } else if (m.o.loiter_seconds) {
+      xml = detail::durations_in_seconds(xml);
+    }
     for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
     std::string frame = frame_response(xml, c.unique_id);
     ++counters_.responses;
-    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; {} sent ({}/response.xml)", name,
+    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; {} sent ({}/response.xml){}", name,
                     sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
-                    response_word(c.unique_id), dir.string()));
+                    response_word(c.unique_id), dir.string(),
+                    c.releases.empty() ? "" : fmt::format("; {} release(s) to send", c.releases.size())));
     m.current = std::move(c);
     return frame;
   } catch (const std::exception& e) {
@@ -547,7 +533,14 @@ std::optional<std::string> Service::replan_lost(const std::vector<long long>& id
     c.lost = lost;
     const schedule::Plan future = future_of(c.plan, rq.at, c.lost);
     std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
-    if (m.o.loiter_seconds) xml = durations_in_seconds(xml);
+    // The old plan's releases no longer apply; the new holds are counted
+    // by AMASE (their times are planned from where the plan has the
+    // vehicles, not where they are).
+    if (m.o.release_holds && !c.releases.empty())
+      log(fmt::format("{}: note: {} release(s) of the old plan dropped; the new plan's holds end by AMASE's countdown",
+                      name, c.releases.size()));
+    c.releases.clear();
+    if (m.o.loiter_seconds || m.o.release_holds) xml = detail::durations_in_seconds(xml);
     for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
     ++counters_.responses;
     log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; {} sent for {} vehicles", name,

@@ -20,10 +20,12 @@
 #include <thread>
 
 #include "spaplan/bnb/planners.hpp"
+#include "spaplan/interop/amase.hpp"
 #include "spaplan/interop/lmcp.hpp"
 #include "spaplan/interop/lmcp_wire.hpp"
 #include "spaplan/interop/uxas.hpp"
 #include "spaplan/mission/mission.hpp"
+#include "spaplan/schedule/plan.hpp"
 #include "spaplan/schedule/problem.hpp"
 #include "spaplan/service/service.hpp"
 
@@ -327,6 +329,86 @@ TEST_CASE("with loiter_seconds (serve --holds seconds), LoiterAction Durations g
     if (std::llround(static_cast<double>(ms) / 1000.0) > 0) expected.push_back(std::llround(static_cast<double>(ms) / 1000.0));
   CHECK(durations[1] == expected);
   CHECK(std::find(durations[1].begin(), durations[1].end(), 0) == durations[1].end());
+}
+
+TEST_CASE("with sync_holds and release_holds (serve --sync-holds --holds release), the held plan goes out and "
+          "its releases follow on the simulator's clock, as amase-scenario times them", "[service]") {
+  // Four vehicles starting together (tests/amase/firefight-sync/README.md).
+  const std::string sync = std::string(SPAPLAN_SOURCE_DIR) + "/tests/amase/firefight-sync";
+  Logged log;
+  Scratch scratch;
+  service::Options o = options(log, scratch);
+  o.sync_holds = true;
+  o.release_holds = true;
+  service::Service svc(o);
+  svc.preload(sync);
+  const std::vector<std::string> out = responses(svc.connected());
+  REQUIRE(out.size() == 1);
+  CHECK(log.has("request 1: sync start moved: "));
+  // The plan kept is the held one, verified.
+  const schedule::Plan held = schedule::read_plan_file((scratch.dir / "request-1" / "plan.json").string());
+  CHECK(held.method.find("+sync-holds") != std::string::npos);
+  // Every hold is an indefinite loiter, ended by a release.
+  int holds = 0;
+  for (const auto& mc : interop::parse_automation_response(out.front()))
+    for (const auto& w : mc.waypoints)
+      if (w.loiter) {
+        CHECK(w.loiter->duration_ms == -1);
+        ++holds;
+      }
+  REQUIRE(holds > 0);
+  // The releases amase-scenario would place for the held plan's response
+  // (the scenario as serve imported it from the wire), at command time 0.
+  const mission::Scenario wire = interop::import_uxas((scratch.dir / "request-1").string()).scenario;
+  const interop::AmaseReleasedResponse expected =
+      interop::amase_release_commands(interop::write_automation_response(wire, held), "response");
+  auto state_at = [&](long long vehicle, long long ms) {
+    std::string st = slurp(fmt::format("{}/AirVehicleState_V{}.xml", sync, vehicle));
+    const auto a = st.find("<Time>"), b = st.find("</Time>");
+    REQUIRE(a != std::string::npos);
+    st.replace(a, b - a, "<Time>" + std::to_string(ms));
+    return frame_of(st);
+  };
+  // The first state heard is the plan's time 0 (planned before any came);
+  // then the clock runs in half seconds and each release is sent on the
+  // first state at or after its time.
+  const long long t0 = 5000;
+  CHECK(svc.receive_bytes(state_at(400, t0)).empty());
+  struct Sent {
+    double at;
+    interop::LmcpMissionCommand mc;
+    std::string xml;
+  };
+  std::vector<Sent> sent;
+  for (long long ms = t0 + 500; ms <= t0 + 1200000 && sent.size() < static_cast<std::size_t>(holds); ms += 500) {
+    lmcp::FrameReader r;
+    for (const std::string& f : svc.receive_bytes(state_at(400, ms))) r.feed(f);
+    std::string err;
+    while (auto f = r.next(&err)) {
+      const lmcp::Decoded d = lmcp::unpack(f->payload);
+      REQUIRE(d.type == "MissionCommand");
+      sent.push_back({static_cast<double>(ms - t0) / 1000.0, interop::parse_automation_response(d.xml).front(), d.xml});
+    }
+    REQUIRE(err.empty());
+  }
+  REQUIRE(sent.size() == static_cast<std::size_t>(holds));
+  CHECK(svc.counters().releases == holds);
+  // Each one starts at a hold's waypoint, taken by flying over it, and goes
+  // out within half a second (the state interval here) after its time.
+  REQUIRE(expected.releases.size() == sent.size());
+  for (std::size_t k = 0; k < sent.size(); ++k) {
+    const Sent& x = sent[k];
+    CHECK(x.mc.vehicle_id == expected.releases[k].vehicle);
+    CHECK(x.at >= expected.releases[k].time - 1e-9);
+    CHECK(x.at < expected.releases[k].time + 0.5 + 1e-9);
+    pugi::xml_document d;
+    REQUIRE(d.load_string(x.xml.c_str()));
+    const std::string first = std::to_string(x.mc.first_waypoint);
+    const pugi::xpath_node turn =
+        d.select_node(("//Waypoint[Number='" + first + "']/TurnType").c_str());
+    REQUIRE(turn);
+    CHECK(std::string(turn.node().text().get()) == "FlyOver");
+  }
 }
 
 // ------------------------------------------------------------ TCP

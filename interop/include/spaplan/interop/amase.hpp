@@ -56,6 +56,22 @@ AmaseScenario amase_scenario_with_commands(const std::string& scenario_xml, cons
                                            const std::string& response_xml, const std::string& response_name,
                                            const AmaseScenarioOptions& options = {});
 
+// Holds::Release for a response sent over the network instead of placed
+// in a scenario (`spaplan serve --holds release`): the same rewrite that
+// amase_scenario_with_commands makes, with the releases returned to be
+// sent at their times by the caller.
+struct AmaseRelease {
+  double time = 0;  // s after the response's own command time (plan time 0)
+  long long vehicle = 0;
+  std::string xml;  // the MissionCommand to send then (LMCP XML, Series CMASI)
+};
+struct AmaseReleasedResponse {
+  std::string response;                // the AutomationResponse, its holds indefinite loiters
+  std::vector<AmaseRelease> releases;  // by time, then response order
+};
+// Throws mission::InputError (file:line:column) on a malformed response.
+AmaseReleasedResponse amase_release_commands(const std::string& response_xml, const std::string& response_name);
+
 // One AirVehicleState of a record.
 struct AmaseState {
   long long vehicle = 0;

@@ -40,6 +40,20 @@ struct Options {
   // would hold 1000 times too long (docs/uxas.md, "Holds"). True: send
   // Durations in whole seconds, for AMASE.
   bool loiter_seconds = false;
+  // True: holds as AMASE needs them to end on time (AmaseScenarioOptions::
+  // Holds::Release, interop::amase_release_commands): each hold is an
+  // indefinite loiter, and its release, the command again from the hold's
+  // waypoint (FlyOver), is sent when the simulator's clock (AirVehicleState
+  // Time on the wire) reaches half a loiter circle before the planned
+  // departure. Replans send their holds in seconds instead (AMASE counts).
+  bool release_holds = false;
+  // True: each request's plan is made ready for AMASE's synchronized starts
+  // (flight::with_sync_holds: every vehicle of a start holds 4 pi R / v at
+  // its entry, the start moved later where needed), verified again; a held
+  // plan that fails verification is never sent: the verified plan without
+  // the holds is, with a logged error. Off by default: serve answers any
+  // LMCP peer (UxAS too) with the plan as planned (docs/uxas.md).
+  bool sync_holds = false;
   // Each request's messages are written to WORK_DIR/request-N/ as LMCP XML
   // and imported from there (`spaplan solve` plans that folder the same).
   std::string work_dir;
@@ -60,6 +74,7 @@ struct Counters {
   long long requests = 0;
   long long responses = 0;
   long long replans = 0;
+  long long releases = 0;     // MissionCommands sent to end holds (release_holds)
   long long failures = 0;     // requests (or replans) that got no response
   long long connections = 0;
 };
@@ -92,6 +107,7 @@ class Service {
   std::vector<std::string> handle(const std::string& type, const std::string& xml, const std::string& where);
   std::vector<std::string> answer_pending();
   std::optional<std::string> plan_request(std::size_t pending_index);
+  std::vector<std::string> due_releases();
   std::optional<std::string> replan_lost(const std::vector<long long>& ids, const std::string& where);
   std::unique_ptr<Impl> impl_;
   Counters counters_;
