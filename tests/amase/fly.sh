@@ -11,9 +11,10 @@
 # example's AMASE scenario (the *.xml that is not a *cfg*). The plan comes
 # from `spaplan solve` (--plan-from file, the default) or, with serve, from
 # `spaplan serve` connected to AMASE over TCP (SPAPLAN_AMASE_RATE, default
-# 20, is the simulation's speed-up then). --sync-holds (file only) flies
-# the plan `spaplan amase-plan` makes of it: every vehicle of a synchronized
-# start holds long enough to be released together. Exit: 0
+# 20, is the simulation's speed-up then). --sync-holds flies the plan with
+# every vehicle of a synchronized start held long enough to be released
+# together: `spaplan amase-plan` makes it from the file, `serve --sync-holds
+# --holds release` sends it and its releases over the wire. Exit: 0
 # the check passed (flown-check), 1 it failed, 77 skipped (no AMASE build, JDK
 # or example), 2 bad arguments, other: a step failed.
 set -euo pipefail
@@ -87,6 +88,19 @@ case $plan_from in
     # length comes from the same plan made offline.
     "$spaplan" serve --help >/dev/null 2>&1 || { echo "skipped: this spaplan has no serve command"; exit 77; }
     "$spaplan" solve "$messages" -q --deterministic -o offline.json "${solve_args[@]}"
+    # Without --sync-holds AMASE counts the holds (in seconds); with it,
+    # serve holds the synchronized starts and releases every hold itself.
+    serve_holds=(--holds seconds)
+    if [ "$sync_holds" = 1 ]; then
+      travel_args=()
+      for ((i = 0; i < ${#solve_args[@]}; i++)); do
+        [ "${solve_args[i]}" = --travel ] && travel_args+=(--travel "${solve_args[i + 1]}")
+      done
+      # The held plan is later: the flight's length comes from it.
+      "$spaplan" amase-plan "$messages" offline.json -o offline-held.json "${travel_args[@]}"
+      mv offline-held.json offline.json
+      serve_holds=(--holds release --sync-holds)
+    fi
     duration=$(flight_duration offline.json)
     rm -f port record.xml
     amase_run 300 --scenario "$scenario" --output record.xml --duration "$duration" --work . --port 0 \
@@ -94,7 +108,7 @@ case $plan_from in
     amase=$!
     for _ in $(seq 1 300); do [ -s port ] && break; sleep 0.1; done
     [ -s port ] || { kill $amase 2>/dev/null; cat amase.log; echo "error: AMASE opened no port"; exit 3; }
-    "$spaplan" serve --host 127.0.0.1 --port "$(cat port)" --messages "$messages" --holds seconds \
+    "$spaplan" serve --host 127.0.0.1 --port "$(cat port)" --messages "$messages" "${serve_holds[@]}" \
       --work-dir serve --time-limit 10 "${solve_args[@]}" >serve.log 2>&1 &
     served=$!
     wait $amase || { kill $served 2>/dev/null; cat amase.log; echo "error: AMASE failed or ran over 300 s"; exit 3; }
