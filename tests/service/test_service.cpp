@@ -411,6 +411,47 @@ TEST_CASE("with sync_holds and release_holds (serve --sync-holds --holds release
   }
 }
 
+TEST_CASE("with sync_holds, a held plan that fails verification is not sent: the verified plan without the "
+          "holds is, and the error is logged", "[service]") {
+  const fs::path sync = fs::path(SPAPLAN_SOURCE_DIR) / "tests/amase/firefight-sync";
+  Scratch scratch;
+  auto serve = [&](const fs::path& folder, bool holds, Logged& log) {
+    service::Options o = options(log, scratch);
+    o.work_dir = (scratch.dir / (holds ? "held" : "plain")).string();
+    o.sync_holds = holds;
+    service::Service svc(o);
+    svc.preload(folder.string());
+    REQUIRE(responses(svc.connected()).size() == 1);
+    return schedule::read_plan_file((fs::path(o.work_dir) / "request-1" / "plan.json").string());
+  };
+  Logged plain_log;
+  const schedule::Plan plain = serve(sync, false, plain_log);
+  CHECK(plain_log.has("request 1: note: 1 synchronized start(s) sent without AMASE's sync holds (--sync-holds)"));
+  // A deadline on the four line searches that the plan keeps with 5 s to
+  // spare, and the held plan (77.5 s later) breaks.
+  double end = 0;
+  for (const auto& vp : plain.vehicles)
+    for (const auto& so : vp.schedule)
+      if (so.task >= "1005" && so.task <= "1008") end = std::max(end, so.end);
+  const fs::path copy = scratch.dir / "firefight-sync-deadline";
+  fs::create_directories(scratch.dir);
+  fs::copy(sync, copy, fs::copy_options::recursive);
+  const fs::path request = copy / "tasks" / "1001_AutomationRequest.xml";
+  std::string text = slurp(request);
+  const std::string relation = "S|(p1005 p1006 p1007 p1008)</TaskRelationships>";
+  const auto at = text.find(relation);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, relation.size(),
+               fmt::format("S|(p1005 p1006 p1007 p1008)_[0,{}]</TaskRelationships>", std::llround(std::ceil(end + 5) * 1000)));
+  std::ofstream(request, std::ios::binary) << text;
+  Logged log;
+  const schedule::Plan sent = serve(copy, true, log);
+  CHECK(log.has("request 1: error: the plan with sync holds fails verification ("));
+  CHECK(log.has("sending the verified plan without them"));
+  CHECK(sent.method.find("+sync-holds") == std::string::npos);
+  CHECK(sent.cost == plain.cost);
+}
+
 // ------------------------------------------------------------ TCP
 
 namespace {
