@@ -100,6 +100,13 @@ struct Current {
   // Releases still to send (release_holds), by time: plan time (s), the
   // vehicle, the framed MissionCommand.
   std::vector<detail::Release> releases;
+  // The CommandIDs sent with the plan, and the simulator time (ms) of the
+  // first state that reports flying one: the releases' time 0. Not the
+  // time the plan was sent: states queued on the link while it was planned
+  // come after it with older times (seen at 20 x real time under load: the
+  // releases went out up to 20 s early).
+  std::set<long long> commands;
+  std::optional<long long> taken_ms;
 };
 
 }  // namespace state
@@ -237,13 +244,17 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
         m.state_time[*id] = t;
         m.live_time = std::max(m.live_time.value_or(t), t);
         if (m.current && !m.current->t0_ms) m.current->t0_ms = t;
-        out = due_releases();
       }
       // The simulator's word that a command was taken up.
       const long long cmd = integer_child(n, "CurrentCommand").value_or(0);
       auto it = m.sent.find(cmd);
       if (it != m.sent.end() && it->second == *id && m.flying.insert(cmd).second) {
         log(fmt::format("vehicle {} flies command {} (waypoint {})", *id, cmd, integer_child(n, "CurrentWaypoint").value_or(0)));
+      }
+      if (!m.preloading) {
+        if (m.current && !m.current->taken_ms && m.current->commands.count(cmd))
+          m.current->taken_ms = integer_child(n, "Time").value_or(0);
+        out = due_releases();
       }
     }
   } else if (type == "KeepOutZone" || type == "KeepInZone") {
@@ -305,15 +316,16 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
 }
 
 // The releases whose time the simulator's clock has reached (the latest
-// AirVehicleState Time heard, against the time the plan was sent): each is
+// AirVehicleState Time heard, from the first state that reports flying the
+// plan, Current::taken_ms): each is
 // sent on the first state at or after its time, so up to one state interval
 // late (AMASE sends 2 states a second per vehicle), the same for releases
 // due together.
 std::vector<std::string> Service::due_releases() {
   Impl& m = *impl_;
   std::vector<std::string> out;
-  if (!m.current || !m.current->t0_ms || !m.live_time || m.current->releases.empty()) return out;
-  const double now = static_cast<double>(*m.live_time - *m.current->t0_ms) / 1000.0;
+  if (!m.current || !m.current->taken_ms || !m.live_time || m.current->releases.empty()) return out;
+  const double now = static_cast<double>(*m.live_time - *m.current->taken_ms) / 1000.0;
   std::vector<detail::Release>& rs = m.current->releases;
   std::size_t k = 0;
   for (; k < rs.size() && rs[k].at <= now + 1e-9; ++k) {
@@ -461,7 +473,10 @@ std::optional<std::string> Service::plan_request(std::size_t k) {
     } else if (m.o.loiter_seconds) {
       xml = detail::durations_in_seconds(xml);
     }
-    for (const schedule::VehiclePlan& vp : c.plan.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
+    for (const schedule::VehiclePlan& vp : c.plan.vehicles) {
+      c.commands.insert(m.next_command);
+      m.sent[m.next_command++] = std::stoll(vp.id);
+    }
     write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
     write_text(dir / "response.xml", xml);
     std::string frame = frame_response(xml, c.unique_id);

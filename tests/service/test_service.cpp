@@ -362,16 +362,25 @@ TEST_CASE("with sync_holds and release_holds (serve --sync-holds --holds release
   const mission::Scenario wire = interop::import_uxas((scratch.dir / "request-1").string()).scenario;
   const interop::AmaseReleasedResponse expected =
       interop::amase_release_commands(interop::write_automation_response(wire, held), "response");
+  long long command = 0;  // the CurrentCommand the states report
   auto state_at = [&](long long vehicle, long long ms) {
     std::string st = slurp(fmt::format("{}/AirVehicleState_V{}.xml", sync, vehicle));
     const auto a = st.find("<Time>"), b = st.find("</Time>");
     REQUIRE(a != std::string::npos);
     st.replace(a, b - a, "<Time>" + std::to_string(ms));
+    const std::string cc = "<CurrentCommand>0</CurrentCommand>";
+    const auto c = st.find(cc);
+    REQUIRE(c != std::string::npos);
+    st.replace(c, cc.size(), fmt::format("<CurrentCommand>{}</CurrentCommand>", command));
     return frame_of(st);
   };
-  // The first state heard is the plan's time 0 (planned before any came);
-  // then the clock runs in half seconds and each release is sent on the
-  // first state at or after its time.
+  // States from before the plan was taken up (still flying command 0) do
+  // not start its clock; the first that reports flying it does (plan time
+  // 0); then the clock runs in half seconds and each release is sent on
+  // the first state at or after its time.
+  command = 0;
+  for (long long ms : {1000, 3000}) CHECK(svc.receive_bytes(state_at(400, ms)).empty());
+  command = 1;
   const long long t0 = 5000;
   CHECK(svc.receive_bytes(state_at(400, t0)).empty());
   struct Sent {
