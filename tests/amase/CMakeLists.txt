@@ -51,11 +51,14 @@ spaplan_amase_test(temporal-test-1-serve temporal-test-1 --plan-from serve)
 set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10 COST 60)
 # The four-vehicle start through the live link: `serve --sync-holds --holds
 # release` sends the held plan and, on AMASE's clock, the releases; the same
-# 2 s tolerance as the file path.
+# 2 s tolerance as the file path. At 5 x real time: the vehicles fly their
+# initial course while serve plans, and at 20 x a second of planning on a
+# loaded machine put them 480 m (23 s) off the plan, which the critical
+# vehicle's hold then lacked (flown spread 3.3 s).
 add_test(NAME amase.fly.firefight-sync-serve
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fly.sh $<TARGET_FILE:spaplan> ${AMASE_BUILD}
                  ${CMAKE_CURRENT_SOURCE_DIR}/firefight-sync ${SPAPLAN_UXAS_RUNS}/firefight
                  ${CMAKE_CURRENT_BINARY_DIR}/work/firefight-sync-serve --plan-from serve --sync-holds --tolerance 2
                  -- --travel dubins)
 set_tests_properties(amase.fly.firefight-sync-serve PROPERTIES SKIP_RETURN_CODE 77 LABELS amase DEPENDS amase.build
-                     TIMEOUT 300 COST 60)
+                     TIMEOUT 300 COST 70 ENVIRONMENT SPAPLAN_AMASE_RATE=5)

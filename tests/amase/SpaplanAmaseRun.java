@@ -17,7 +17,8 @@
 // Without --port the simulation steps as fast as it can on this thread
 // (avtas.app.Timer.runDirectly: same input, same record). With --port it
 // opens AMASE's TcpServer on that port (0: a free one, written to
-// DIR/port) and runs at R times real time, for a planner on the LMCP bus.
+// DIR/port after 3 s of simulation) and runs at R times real time, for a
+// planner on the LMCP bus.
 // Exit codes: 0 done, 2 bad arguments, 4 AMASE failed to start.
 import avtas.amase.scenario.ScenarioOutput;
 import avtas.amase.util.SimTimer;
@@ -163,9 +164,6 @@ public class SpaplanAmaseRun {
         config.mkdirs();
         Files.write(new File(config, "Plugins.xml").toPath(), plugins(publishRate, port).getBytes(StandardCharsets.UTF_8));
         Files.write(new File(config, "EntityControl.xml").toPath(), entityControl().getBytes(StandardCharsets.UTF_8));
-        if (port >= 0) {
-            Files.write(new File(work, "port").toPath(), (port + "\n").getBytes(StandardCharsets.UTF_8));
-        }
 
         // What avtas.app.Application.createApplication does, without its splash
         // screen and error dialogs (both need a display): loads the plugins;
@@ -194,6 +192,16 @@ public class SpaplanAmaseRun {
         } else {
             SimTimer.setRealtimeMultiple(positive(a, "--rate", 1));
             SimTimer.go();
+            // Announced only after 3 s of simulation, when every vehicle has
+            // published its first states (at 1.4 s in firefight): the
+            // TcpServer listens from the plugins' start, but commands that
+            // arrive before a vehicle's first state may be lost (seen: a plan
+            // that reached AMASE at 1.01 s was flown by none or one of the
+            // four vehicles; the others kept CurrentCommand 0).
+            while (SimTimer.getTime() < start + 3) {
+                Thread.sleep(1);
+            }
+            Files.write(new File(work, "port").toPath(), (port + "\n").getBytes(StandardCharsets.UTF_8));
             while (SimTimer.getTime() < end) {
                 Thread.sleep(10);
             }
