@@ -11,8 +11,6 @@ namespace spaplan::lns::detail {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 struct Placement {
   double lb = 0;
   double delta = 0;  // the change of the vehicle's travel and task time

@@ -10,8 +10,6 @@ namespace spaplan::lns::detail {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // The placed atoms, in vehicle then sequence order.
 std::vector<int> placed(const Solution& s) {
   std::vector<int> out;

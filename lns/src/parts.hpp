@@ -4,6 +4,7 @@
 // the removal and insertion moves.
 #pragma once
 
+#include <limits>
 #include <cstdint>
 #include <tuple>
 #include <unordered_map>
@@ -14,6 +15,8 @@
 #include "spaplan/schedule/timing.hpp"
 
 namespace spaplan::lns::detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // xoshiro256** seeded by splitmix64: the same numbers on every platform
 // (the standard distributions are not specified bit for bit).
