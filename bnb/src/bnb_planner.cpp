@@ -37,11 +37,7 @@ schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedu
     }
     const colgen::RouteBoundResult r = colgen::route_bound(p, ro, cs);
     if (r.valid) so.floor = r.bound;
-    cg = {{"cg_bound", r.valid ? nlohmann::json(r.bound) : nlohmann::json(nullptr)},
-          {"cg_status", r.status},
-          {"cg_iterations", r.iterations},
-          {"cg_columns", r.columns},
-          {"cg_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    colgen::write_stats(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), cg);
   }
   SearchResult r = tree_search(p, so, stop);
   nlohmann::json stats = detail::stats_json(r.stats);
@@ -71,12 +67,7 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
       "once a plan meets it";
   s.options = {dom, cgb};
   s.stats = detail::search_stat_specs();
-  using schedule::StatKind;
-  s.stats.push_back({"cg_bound", StatKind::Number, "the column-generation bound (option cg_bound; null: none)"});
-  s.stats.push_back({"cg_status", StatKind::Text, "how column generation ended"});
-  s.stats.push_back({"cg_iterations", StatKind::Count, "completed column-generation rounds"});
-  s.stats.push_back({"cg_columns", StatKind::Count, "route columns in the master at the end"});
-  s.stats.push_back({"cg_seconds", StatKind::Seconds, "time in column generation"});
+  for (auto& c : colgen::stat_specs()) s.stats.push_back(std::move(c));
   return s;
 }
 

@@ -233,4 +233,25 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
   return r;
 }
 
+void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stats) {
+  stats["cg_bound"] = r.valid ? nlohmann::json(r.bound) : nlohmann::json(nullptr);
+  stats["cg_status"] = r.status;
+  stats["cg_iterations"] = r.iterations;
+  stats["cg_columns"] = r.columns;
+  stats["cg_cap_rounds"] = r.cap_rounds;
+  stats["cg_cap_bound"] = r.cap_bound ? nlohmann::json(*r.cap_bound) : nlohmann::json(nullptr);
+  stats["cg_seconds"] = seconds;
+}
+
+std::vector<schedule::StatSpec> stat_specs() {
+  using schedule::StatKind;
+  return {{"cg_bound", StatKind::Number, "the column-generation bound (null: no round completed)"},
+          {"cg_status", StatKind::Text, "how column generation ended: converged, time_limit, iteration_limit, ..."},
+          {"cg_iterations", StatKind::Count, "completed column-generation rounds"},
+          {"cg_columns", StatKind::Count, "route columns in the master at the end"},
+          {"cg_cap_rounds", StatKind::Count, "minmax: rounds of the bisection over caps on route costs"},
+          {"cg_cap_bound", StatKind::Number, "minmax: the largest cap proven infeasible, when it raised the bound"},
+          {"cg_seconds", StatKind::Seconds, "time in column generation"}};
+}
+
 }  // namespace spaplan::colgen

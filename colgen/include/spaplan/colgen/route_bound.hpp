@@ -5,6 +5,7 @@
 // and at the vehicles' nominal speeds.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,5 +69,12 @@ struct RouteBoundResult {
 // pricing; a round cut short counts for nothing.
 RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions& o = {},
                              const schedule::Termination& stop = schedule::Termination());
+
+// The stats a planner writes for a run (cg_bound, null when !valid;
+// cg_status, cg_iterations, cg_columns, cg_cap_rounds, cg_cap_bound and
+// cg_seconds), and their declarations for PlannerSpecs::stats: one list
+// for `exact` and `bnb --cg-bound`.
+void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stats);
+std::vector<schedule::StatSpec> stat_specs();
 
 }  // namespace spaplan::colgen
