@@ -13,9 +13,13 @@ endif()
 set(AMASE_BUILD ${CMAKE_CURRENT_BINARY_DIR}/amase)
 
 add_test(NAME amase.build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build-amase.sh ${SPAPLAN_AMASE_DIR} ${AMASE_BUILD})
-# RUN_SERIAL: ctest waits for every running test before it starts this one;
-# the highest COST makes that the start of the run, when nothing else runs.
-set_tests_properties(amase.build PROPERTIES SKIP_RETURN_CODE 77 LABELS amase TIMEOUT 600 RUN_SERIAL TRUE COST 1000)
+# Not RUN_SERIAL: ctest (3.25) starts a serial test only when nothing else
+# runs, and it starts the deeper fixture chains of tests/app first, so a
+# serial amase.build waited for the whole suite and the flights ran alone at
+# its end (CI of 2026-12-21: the last 200 s of a 309 s ctest). javac takes
+# 8 s next to one other test. As a dependency of the flights ctest starts it
+# before them, and the flights' COSTs put them at the start of the run.
+set_tests_properties(amase.build PROPERTIES SKIP_RETURN_CODE 77 LABELS amase TIMEOUT 600 COST 1000)
 
 # name, example folder, extra fly.sh arguments. The messages come from the
 # repository's copies (scenarios/uxas), the AMASE scenarios from
@@ -46,9 +50,9 @@ set_tests_properties(amase.fly.firefight-sync PROPERTIES SKIP_RETURN_CODE 77 LAB
 # The live link: `spaplan serve` connected to AMASE's TcpServer over TCP
 # (a free port), the simulation at 10 x real time.
 spaplan_amase_test(temporal-test-1-serve temporal-test-1 --plan-from serve)
-# COST: the longest test (a minute of simulated flight): ctest starts it right
-# after amase.build, not last.
-set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10 COST 60)
+# COST: a minute of simulated flight: ctest starts it right after amase.build
+# and the longest flight below, not last.
+set_tests_properties(amase.fly.temporal-test-1-serve PROPERTIES ENVIRONMENT SPAPLAN_AMASE_RATE=10 COST 800)
 # The four-vehicle start through the live link: `serve --sync-holds --holds
 # release` sends the held plan and, on AMASE's clock, the releases; the same
 # 2 s tolerance as the file path. At 5 x real time: the vehicles fly their
@@ -60,5 +64,7 @@ add_test(NAME amase.fly.firefight-sync-serve
                  ${CMAKE_CURRENT_SOURCE_DIR}/firefight-sync ${SPAPLAN_UXAS_RUNS}/firefight
                  ${CMAKE_CURRENT_BINARY_DIR}/work/firefight-sync-serve --plan-from serve --sync-holds --tolerance 2
                  -- --travel dubins)
+# COST: the longest test (about 190 s), started first so that the rest of
+# the suite runs beside it.
 set_tests_properties(amase.fly.firefight-sync-serve PROPERTIES SKIP_RETURN_CODE 77 LABELS amase DEPENDS amase.build
-                     TIMEOUT 300 COST 70 ENVIRONMENT SPAPLAN_AMASE_RATE=5)
+                     TIMEOUT 300 COST 900 ENVIRONMENT SPAPLAN_AMASE_RATE=5)

@@ -19,7 +19,7 @@ set(SCENARIO "@PROJECT_SOURCE_DIR@/scenarios/paper/example-3-2.json")
 ]] @ONLY)
 add_test(NAME package.consumer
          COMMAND ${CMAKE_COMMAND} -DSETTINGS=${dir}/package_settings.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-# COST: long (an install and a small build, about 30 s), so a fresh build
-# folder starts it early: right after amase.build (COST 1000, RUN_SERIAL),
-# next to the minute-long amase.fly.temporal-test-1-serve (COST 60).
+# COST: long (an install and a small build, about 15 s), so a fresh build
+# folder starts it early: after amase.build and the two live-link flights
+# (tests/amase/CMakeLists.txt, COSTs 1000, 900 and 800).
 set_tests_properties(package.consumer PROPERTIES LABELS package COST 500 TIMEOUT 900)
