@@ -4,6 +4,7 @@
 find_package(pugixml REQUIRED)
 spaplan_add_library(service
   src/service.cpp
+  src/plan.cpp
   src/client.cpp
   src/responses.cpp
 )

@@ -5,10 +5,11 @@ find_package(rapidcheck REQUIRED)
 include(Catch)
 
 # The test programs' own code compiles at -O1 -g1 in the default build type
-# (RelWithDebInfo: -O2 -g): a third less compile time for Catch2's and
-# RapidCheck's templates, with line tables for stack traces. The libraries
-# under test keep the build type's flags (docs/reliability.md, "CI time").
-option(SPAPLAN_TEST_FAST_FLAGS "Compile test programs at -O1 -g1 in RelWithDebInfo" ON)
+# (RelWithDebInfo: -O2 -g), at -O0 -g1 in the sanitizer build: a third less
+# compile time for Catch2's and RapidCheck's templates (half under ASan),
+# with line tables for stack traces. The libraries under test keep the
+# build type's flags (docs/reliability.md, "CI time").
+option(SPAPLAN_TEST_FAST_FLAGS "Compile test programs at -O1 -g1 (sanitizers: -O0 -g1) in RelWithDebInfo" ON)
 
 add_subdirectory(support)
 
@@ -17,7 +18,12 @@ function(spaplan_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE spaplan_test_support spaplan_warnings ${T_LIBS})
-  if(SPAPLAN_TEST_FAST_FLAGS)
+  if(SPAPLAN_TEST_FAST_FLAGS AND SPAPLAN_SANITIZE)
+    # Under ASan + UBSan -O0 halves a test program's compile time against
+    # -O1 (test_bnb: 60 s to 32 s of CPU) and costs its run a tenth (75 s to
+    # 82 s); the libraries under test keep -O1 (docs/reliability.md, "CI time").
+    target_compile_options(${name} PRIVATE "$<$<CONFIG:RelWithDebInfo>:-O0;-g1>")
+  elseif(SPAPLAN_TEST_FAST_FLAGS)
     target_compile_options(${name} PRIVATE "$<$<CONFIG:RelWithDebInfo>:-O1;-g1>")
   endif()
   catch_discover_tests(${name} PROPERTIES ENVIRONMENT "SPAPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

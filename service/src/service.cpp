@@ -22,13 +22,13 @@
 #include "spaplan/pipeline/scenario.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/service/service.hpp"
+#include "impl.hpp"
 #include "responses.hpp"
 #include "spaplan/spec/parser.hpp"
 
 namespace spaplan::service {
 
 namespace fs = std::filesystem;
-namespace lmcp = interop::lmcp;
 
 namespace {
 
@@ -59,80 +59,14 @@ std::vector<long long> id_list(pugi::xml_node n, const char* name) {
   return out;
 }
 
-std::string join(const std::vector<long long>& ids) {
-  std::string s;
-  for (long long id : ids) s += (s.empty() ? "" : ", ") + std::to_string(id);
-  return s;
-}
 
 }  // namespace
-
-// Named, not anonymous: Service::Impl holds them (GCC's subobject-linkage
-// rule, which a unity build applies to every file but the first).
-namespace state {
-
-struct Pending {
-  int number = 0;
-  std::string xml;
-  std::string where;  // "stream byte N" or the file it was read from
-  std::vector<long long> entities;
-  std::vector<long long> tasks;
-  long long region = 0;  // its OperatingRegion (0: none)
-  std::optional<long long> unique_id;  // a UniqueAutomationRequest's RequestID
-  bool waiting_logged = false;
-};
-
-// The plan last sent, with what it was planned on.
-struct Current {
-  int request = 0;
-  std::unique_ptr<mission::Mission> mission;
-  std::unique_ptr<schedule::Problem> problem;
-  schedule::Plan plan;
-  // Simulator time (ms) when it was sent: the latest state time heard on
-  // the wire then, or, if none had come yet (planned from preloaded
-  // messages), the time of the first one heard after.
-  std::optional<long long> t0_ms;
-  std::set<std::string> lost;
-  std::optional<long long> cfg_nodes;  // the UxAS cfg's NumberNodesMaximum
-  // A UniqueAutomationRequest's RequestID: answered with a
-  // UniqueAutomationResponse, as UxAS's planners answer one.
-  std::optional<long long> unique_id;
-  // Releases still to send (release_holds), by time: plan time (s), the
-  // vehicle, the framed MissionCommand.
-  std::vector<detail::Release> releases;
-  // The CommandIDs sent with the plan, and the simulator time (ms) of the
-  // first state that reports flying one: the releases' time 0. Not the
-  // time the plan was sent: states queued on the link while it was planned
-  // come after it with older times (seen at 20 x real time under load: the
-  // releases went out up to 20 s early).
-  std::set<long long> commands;
-  std::optional<long long> taken_ms;
-};
-
-}  // namespace state
 
 using state::Current;
 using state::Pending;
 using detail::frame_response;
 using detail::future_of;
 using detail::response_word;
-
-struct Service::Impl {
-  Options o;
-  lmcp::FrameReader reader;
-  std::map<std::string, std::string> store;  // "AirVehicleState-400" -> LMCP XML
-  std::map<long long, long long> state_time;  // vehicle -> its last state's Time (ms), from the wire
-  std::optional<long long> live_time;         // the latest of those
-  bool preloading = false;
-  std::vector<Pending> pending;
-  std::optional<Current> current;
-  long long next_command = 1;
-  int requests = 0;
-  std::map<long long, long long> sent;  // CommandID -> vehicle, of every command sent
-  std::set<long long> flying;           // commands a vehicle has reported flying
-  bool online = false;  // requests are planned once connected (not while preloading)
-  std::set<std::string> skip_logged;
-};
 
 Service::Service(Options o) : impl_(std::make_unique<Impl>()) {
   impl_->o = std::move(o);
@@ -298,7 +232,7 @@ std::vector<std::string> Service::handle(const std::string& type, const std::str
       p.region = integer_child(tasks.parent(), "OperatingRegion").value_or(0);
     }
     log(fmt::format("{}: request {} ({}{})", where, p.number, type,
-                    p.entities.empty() ? "" : ", vehicles " + join(p.entities)));
+                    p.entities.empty() ? "" : ", vehicles " + detail::join(p.entities)));
     // A newer request replaces one still waiting for its vehicles or tasks.
     for (const Pending& old : m.pending) {
       ++counters_.failures;
@@ -375,8 +309,8 @@ std::vector<std::string> Service::answer_pending() {
         std::vector<std::string> what;
         if (!missing.empty())
           what.push_back(p.entities.empty() ? std::string("the configuration and state of a vehicle")
-                                            : "the configuration and state of vehicles " + join(missing));
-        if (!missing_tasks.empty()) what.push_back("tasks " + join(missing_tasks));
+                                            : "the configuration and state of vehicles " + detail::join(missing));
+        if (!missing_tasks.empty()) what.push_back("tasks " + detail::join(missing_tasks));
         for (const std::string& z : missing_zones) what.push_back(z);
         std::string list;
         for (std::size_t k = 0; k < what.size(); ++k) list += (k == 0 ? "" : k + 1 == what.size() ? " and " : ", ") + what[k];
@@ -389,183 +323,6 @@ std::vector<std::string> Service::answer_pending() {
     m.pending.erase(m.pending.begin());
   }
   return out;
-}
-
-namespace {
-
-// The planning budget; `cfg_nodes` is the UxAS cfg's NumberNodesMaximum,
-// spaplan's node limit unless --node-limit overrides it (as in `solve`).
-schedule::Termination budget(const Options& o, std::optional<long long> cfg_nodes) {
-  pipeline::Limits l;
-  l.time_limit = o.time_limit;
-  l.node_limit = o.node_limit;
-  l.cfg_nodes = cfg_nodes;
-  return pipeline::termination(l, o.stop);
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw mission::InputError(p.string(), "cannot write");
-}
-
-
-}  // namespace
-
-// Plans pending request `k`: its messages written to a folder, imported as
-// `import-uxas` does, solved within the budget, verified, sent.
-std::optional<std::string> Service::plan_request(std::size_t k) {
-  Impl& m = *impl_;
-  const Pending& p = m.pending.at(k);
-  const std::string name = fmt::format("request {}", p.number);
-  try {
-    const fs::path dir = fs::path(m.o.work_dir) / fmt::format("request-{}", p.number);
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-    fs::create_directories(dir);
-    for (const auto& [key, xml] : m.store) write_text(dir / (key + ".xml"), xml);
-    write_text(dir / "request.xml", p.xml);
-    interop::ImportResult imp = interop::import_uxas(dir.string(), m.o.import);
-    for (const std::string& w : imp.warnings) log(fmt::format("{}: warning: {}", name, w));
-    mission::Scenario s = std::move(imp.scenario);
-    pipeline::set_travel(s, m.o.travel);
-    Current c;
-    c.request = p.number;
-    c.mission = std::make_unique<mission::Mission>(std::move(s));
-    const mission::Scenario& sc = c.mission->scenario();
-    c.problem = std::make_unique<schedule::Problem>(schedule::bind(*c.mission, m.o.objective.value_or(sc.objective), sc.dot));
-    std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
-    c.cfg_nodes = imp.node_limit;
-    if (!imp.cfg_file.empty()) {
-      log(fmt::format("{}: UxAS cfg {}{}", name, imp.cfg_file,
-                      imp.node_limit && *imp.node_limit >= 0 && m.o.node_limit < 0
-                          ? fmt::format(": node limit {} from its NumberNodesMaximum", *imp.node_limit)
-                          : std::string()));
-    }
-    pipeline::Verified v = pipeline::solve_verified(*planner, *c.problem, {}, budget(m.o, c.cfg_nodes));
-    const schedule::SolveResult& r = v.result;
-    if (!r.plan) {
-      ++counters_.failures;
-      log(fmt::format("{}: no plan ({}{}); no response sent", name, r.word(),
-                      r.message.empty() ? "" : ": " + r.message));
-      return std::nullopt;
-    }
-    const std::vector<std::string>& errs = v.violations;
-    if (!errs.empty()) {
-      ++counters_.failures;
-      log(fmt::format("{}: internal error: the {} plan fails verification ({}); no response sent", name, r.plan->method,
-                      errs.front()));
-      return std::nullopt;
-    }
-    c.plan = *r.plan;
-    if (m.o.sync_holds) {
-      c.plan = detail::with_verified_sync_holds(*c.problem, c.plan, name, [this](const std::string& l) { log(l); });
-    } else if (const std::size_t n = detail::sync_start_count(*c.problem, c.plan); n > 0) {
-      log(fmt::format("{}: note: {} synchronized start(s) sent without AMASE's sync holds (--sync-holds)", name, n));
-    }
-    c.t0_ms = m.live_time;
-    c.unique_id = p.unique_id;
-    std::string xml = interop::write_automation_response(sc, c.plan, {m.next_command});
-    if (m.o.release_holds) {
-      detail::Released rel = detail::with_releases(xml, name);
-      xml = std::move(rel.xml);
-      c.releases = std::move(rel.releases);
-    } else if (m.o.loiter_seconds) {
-      xml = detail::durations_in_seconds(xml);
-    }
-    for (const schedule::VehiclePlan& vp : c.plan.vehicles) {
-      c.commands.insert(m.next_command);
-      m.sent[m.next_command++] = std::stoll(vp.id);
-    }
-    write_text(dir / "plan.json", schedule::write_plan_json(c.plan));
-    write_text(dir / "response.xml", xml);
-    std::string frame = frame_response(xml, c.unique_id);
-    ++counters_.responses;
-    log(fmt::format("{}: {} vehicles, {} tasks: {} plan, cost {:.1f}, verified; {} sent ({}/response.xml){}", name,
-                    sc.vehicles.size(), sc.tasks.size(), schedule::to_string(c.plan.status), c.plan.cost,
-                    response_word(c.unique_id), dir.string(),
-                    c.releases.empty() ? "" : fmt::format("; {} release(s) to send", c.releases.size())));
-    m.current = std::move(c);
-    return frame;
-  } catch (const std::exception& e) {
-    // Bad messages (located by the import: file, line:column, element) or
-    // a spec that does not bind: this request fails, the service goes on.
-    ++counters_.failures;
-    log(fmt::format("{} ({}): {}; no response sent", name, p.where, e.what()));
-    return std::nullopt;
-  }
-}
-
-// Vehicles removed from the team: the rest of the current plan replanned
-// from where the plan has the others now (replan/), verified whole, and the
-// part still to fly sent.
-std::optional<std::string> Service::replan_lost(const std::vector<long long>& ids, const std::string& where) {
-  Impl& m = *impl_;
-  if (!m.current) return std::nullopt;
-  Current& c = *m.current;
-  std::vector<long long> hit;
-  for (long long id : ids) {
-    const std::string v = std::to_string(id);
-    if (c.mission->vehicle_index(v) >= 0 && !c.lost.count(v)) hit.push_back(id);
-  }
-  if (hit.empty()) return std::nullopt;
-  const long long t0 = c.t0_ms.value_or(0);
-  long long now = t0;
-  for (const auto& [id, t] : m.state_time)
-    if (c.mission->vehicle_index(std::to_string(id)) >= 0) now = std::max(now, t);
-  replan::Request rq;
-  rq.at = static_cast<double>(std::max(0LL, now - t0)) / 1000.0;
-  rq.plan_source = fmt::format("the plan of request {}", c.request);
-  rq.states.source = where;
-  std::set<std::string> lost = c.lost;
-  for (long long id : hit) lost.insert(std::to_string(id));
-  for (const std::string& v : lost) {
-    replan::VehicleState st;
-    st.id = v;
-    st.lost = true;
-    st.where = where;
-    rq.states.vehicles.push_back(st);
-  }
-  const std::string name = fmt::format("request {}: vehicles {} lost at {:.1f} s", c.request, join(hit), rq.at);
-  ++counters_.replans;
-  try {
-    std::unique_ptr<schedule::Planner> planner = m.o.make_planner();
-    replan::Outcome r = replan::replan(*c.problem, c.plan, rq, *planner, {}, budget(m.o, c.cfg_nodes));
-    for (const std::string& note : r.notes) log(fmt::format("{}: note: {}", name, note));
-    if (!r.plan) {
-      ++counters_.failures;
-      log(fmt::format("{}: no new plan ({}{}); nothing sent", name, schedule::status_word(r.call, r.status),
-                      r.message.empty() ? "" : ": " + r.message));
-      return std::nullopt;
-    }
-    const std::vector<std::string> errs = schedule::verify(*c.problem, *r.plan);
-    if (!errs.empty()) {
-      ++counters_.failures;
-      log(fmt::format("{}: internal error: the replanned plan fails verification ({}); nothing sent", name, errs.front()));
-      return std::nullopt;
-    }
-    c.plan = *r.plan;
-    c.lost = lost;
-    const schedule::Plan future = future_of(c.plan, rq.at, c.lost);
-    std::string xml = interop::write_automation_response(c.mission->scenario(), future, {m.next_command});
-    // The old plan's releases no longer apply; the new holds are counted
-    // by AMASE (their times are planned from where the plan has the
-    // vehicles, not where they are).
-    if (m.o.release_holds && !c.releases.empty())
-      log(fmt::format("{}: note: {} release(s) of the old plan dropped; the new plan's holds end by AMASE's countdown",
-                      name, c.releases.size()));
-    c.releases.clear();
-    if (m.o.loiter_seconds || m.o.release_holds) xml = detail::durations_in_seconds(xml);
-    for (const schedule::VehiclePlan& vp : future.vehicles) m.sent[m.next_command++] = std::stoll(vp.id);
-    ++counters_.responses;
-    log(fmt::format("{}: replanned, {} plan, cost {:.1f}, verified; {} sent for {} vehicles", name,
-                    schedule::to_string(c.plan.status), c.plan.cost, response_word(c.unique_id), future.vehicles.size()));
-    return frame_response(xml, c.unique_id);
-  } catch (const std::exception& e) {
-    ++counters_.failures;
-    log(fmt::format("{}: {}; nothing sent", name, e.what()));
-    return std::nullopt;
-  }
 }
 
 void Service::preload(const std::string& dir) {

@@ -1,9 +1,13 @@
 // Helpers of the formulation tests (exact, refine, their certificates).
 #pragma once
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <exception>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,6 +16,8 @@
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/formulation/refine.hpp"
 #include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/scenarios.hpp"
 
 namespace spaplan::testing {
 
@@ -40,6 +46,34 @@ inline schedule::Assignment optimal_assignment(const schedule::Problem& p) {
   auto r = schedule::EnumeratePlanner().solve(p, {}, {});
   REQUIRE(r.plan);
   return formulation::assignment_of(p, *r.plan);
+}
+
+// Every shipped scenario that loads and binds (a scenario with operators a
+// solver does not take yet is left out, with a note) and that enumerate can
+// solve whole (at most 2e5 candidates), with the objectives of
+// objectives_for and each meaning of `.` in `dots`: fn(label, instance),
+// which returns whether it checked the instance. Returns how many it did.
+template <class Fn>
+int for_each_shipped_instance(std::initializer_list<mission::DotSemantics> dots, Fn&& fn) {
+  int checked = 0;
+  const auto paths = scenario_paths();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (auto cost : objectives_for(i)) {
+      for (auto dot : dots) {
+        std::optional<Instance> in;
+        try {
+          in = instance_from_scenario(pipeline::load_scenario(paths[i]), cost, dot);
+        } catch (const std::exception& e) {
+          UNSCOPED_INFO(paths[i] << ": skipped: " << e.what());
+          continue;
+        }
+        if (!(schedule::enumerate_candidates(in->problem) <= 2e5)) continue;
+        const auto label = fmt::format("{} ({}, `.` as {})", paths[i], mission::to_string(cost), mission::to_string(dot));
+        if (fn(label, *in)) ++checked;
+      }
+    }
+  }
+  return checked;
 }
 
 }  // namespace spaplan::testing

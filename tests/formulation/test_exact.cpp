@@ -24,41 +24,30 @@ using spaplan::testing::with;
 
 
 TEST_CASE("exact matches enumerate on the shipped scenarios, by either proof") {
-  int checked = 0;
-  const auto paths = testing::scenario_paths();
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const std::string& path = paths[i];
-    for (auto cost : testing::objectives_for(i)) {
-      std::optional<testing::Instance> in;
-      try {
-        in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);
-      } catch (const std::exception&) {
-        continue;
-      }
-      if (!(schedule::enumerate_candidates(in->problem) <= 2e5)) continue;
-      schedule::EnumeratePlanner e;
-      auto ref = e.solve(in->problem, {}, {});
-      if (ref.status != Status::Optimal) continue;
-      // The default budget (the tree search proves it) and none (the MILP
-      // does, with the column-generation stage off; with it on, see
-      // test_exact_cg.cpp).
-      for (const char* budget : {"50000", "0"}) {
-        INFO(path << " " << mission::to_string(cost) << " budget " << budget);
-        ExactPlanner planner;
-        auto r = planner.solve(in->problem, with({{"node_budget", budget}, {"cg", "false"}}), {});
-        REQUIRE(r.plan);
-        CHECK(r.status == Status::Optimal);
-        CHECK(r.plan->cost == Approx(ref.plan->cost).epsilon(1e-6));
-        CHECK(r.plan->lower_bound == Approx(ref.plan->cost).epsilon(1e-6));
-        CHECK(r.plan->stats["gap"].get<double>() < 1e-6);
-        const std::string by = r.plan->stats["proved_by"];
-        CHECK((by == "bnb" || by == "milp"));
-        if (std::string(budget) == "0") CHECK(by == "milp");
-        CHECK(schedule::verify(in->problem, *r.plan).empty());
-      }
-      ++checked;
-    }
-  }
+  const int checked = testing::for_each_shipped_instance(
+      {mission::DotSemantics::Completion}, [](const std::string& label, const testing::Instance& in) {
+        schedule::EnumeratePlanner e;
+        auto ref = e.solve(in.problem, {}, {});
+        if (ref.status != Status::Optimal) return false;
+        // The default budget (the tree search proves it) and none (the MILP
+        // does, with the column-generation stage off; with it on, see
+        // test_exact_cg.cpp).
+        for (const char* budget : {"50000", "0"}) {
+          INFO(label << " budget " << budget);
+          ExactPlanner planner;
+          auto r = planner.solve(in.problem, with({{"node_budget", budget}, {"cg", "false"}}), {});
+          REQUIRE(r.plan);
+          CHECK(r.status == Status::Optimal);
+          CHECK(r.plan->cost == Approx(ref.plan->cost).epsilon(1e-6));
+          CHECK(r.plan->lower_bound == Approx(ref.plan->cost).epsilon(1e-6));
+          CHECK(r.plan->stats["gap"].get<double>() < 1e-6);
+          const std::string by = r.plan->stats["proved_by"];
+          CHECK((by == "bnb" || by == "milp"));
+          if (std::string(budget) == "0") CHECK(by == "milp");
+          CHECK(schedule::verify(in.problem, *r.plan).empty());
+        }
+        return true;
+      });
   CHECK(checked >= 4);
 }
 

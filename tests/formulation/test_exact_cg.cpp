@@ -39,33 +39,23 @@ void check_claims(const schedule::Problem& p, const schedule::SolveResult& r, do
 }  // namespace
 
 TEST_CASE("exact with the column-generation stage claims only proven things on the shipped scenarios") {
-  int checked = 0, by_cg = 0;
-  const auto paths = testing::scenario_paths();
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (auto cost : testing::objectives_for(i)) {
-      for (auto dot : {mission::DotSemantics::Completion, mission::DotSemantics::Assignment}) {
-        std::optional<testing::Instance> in;
-        try {
-          in = testing::instance_from_scenario(pipeline::load_scenario(paths[i]), cost, dot);
-        } catch (const std::exception&) {
-          continue;
-        }
-        if (!(schedule::enumerate_candidates(in->problem) <= 2e5)) continue;
+  int by_cg = 0;
+  const int checked = testing::for_each_shipped_instance(
+      {mission::DotSemantics::Completion, mission::DotSemantics::Assignment},
+      [&by_cg](const std::string& label, const testing::Instance& in) {
         schedule::EnumeratePlanner e;
-        auto ref = e.solve(in->problem, {}, {});
-        if (ref.status != Status::Optimal) continue;
-        INFO(paths[i] << " " << mission::to_string(cost) << " " << mission::to_string(dot));
+        auto ref = e.solve(in.problem, {}, {});
+        if (ref.status != Status::Optimal) return false;
+        INFO(label);
         ExactPlanner planner;
         // No stage-1 budget: the column-generation stage always runs.
-        auto r = planner.solve(in->problem, with({{"node_budget", "0"}}), {});
-        check_claims(in->problem, r, ref.plan->cost);
-        if (dot == mission::DotSemantics::Completion) CHECK(r.status == Status::Optimal);
+        auto r = planner.solve(in.problem, with({{"node_budget", "0"}}), {});
+        check_claims(in.problem, r, ref.plan->cost);
+        if (in.problem.dot == mission::DotSemantics::Completion) CHECK(r.status == Status::Optimal);
         CHECK(r.plan->stats["stages"][1] == "cg");
         if (r.plan->stats.value("proved_by", "") == "cg") ++by_cg;
-        ++checked;
-      }
-    }
-  }
+        return true;
+      });
   CHECK(checked >= 8);
   // Where one vehicle per objective or one route per vehicle decides, the
   // bound is tight (forest-fire and waterway search, for one).

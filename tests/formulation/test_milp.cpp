@@ -12,6 +12,7 @@
 #include "spaplan/formulation/planners.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/verify.hpp"
+#include "formulation_util.hpp"
 
 using namespace spaplan;
 using formulation::MilpPlanner;
@@ -76,24 +77,11 @@ std::string mission_json(const std::string& spec, const char* vehicles = kVehicl
 }  // namespace
 
 TEST_CASE("milp matches enumerate on every shipped scenario it can run on") {
-  int checked = 0;
-  const auto paths = testing::scenario_paths();
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const std::string& path = paths[i];
-    for (auto cost : testing::objectives_for(i)) {
-      std::optional<testing::Instance> in;
-      try {
-        in = testing::instance_from_scenario(pipeline::load_scenario(path), cost);
-      } catch (const std::exception& e) {
-        // Operators the solvers do not support yet (windows, `~`).
-        UNSCOPED_INFO(path << ": skipped: " << e.what());
-        continue;
-      }
-      if (!(schedule::enumerate_candidates(in->problem) <= 2e5)) continue;
-      check_against_enumerate(in->problem, fmt::format("{} ({})", path, mission::to_string(cost)));
-      ++checked;
-    }
-  }
+  const int checked = testing::for_each_shipped_instance({mission::DotSemantics::Completion},
+                                                         [](const std::string& label, const testing::Instance& in) {
+                                                           check_against_enumerate(in.problem, label);
+                                                           return true;
+                                                         });
   CHECK(checked >= 4);
 }
 
