@@ -134,6 +134,12 @@ class Engine {
   void travel_tables();
   void predecessor_lists();
   void mst_units();
+  void mst_weights();
+  // The bound's tables (predecessor lists, MST weights), which the greedy
+  // dive does not use: run() builds them after the dive, so that a limit
+  // that lets the dive finish still gets its plan. False when stopped.
+  bool bound_tables();
+  void set_poll_interval();
   void reach_tables();
   bool can_precede(int b, int a) const;
   // The set-up's tables take seconds on 16 vehicles x 400 tasks: there it

@@ -299,7 +299,7 @@ bool Engine::moves_here(int depth, std::vector<std::vector<int>>& out) {
 
 std::optional<std::vector<std::vector<int>>> Engine::offered(const std::vector<std::vector<int>>& prefix) {
   std::string err;
-  if (!setup(err)) return std::nullopt;
+  if (!setup(err) || !bound_tables()) return std::nullopt;
   int depth = 0;
   for (const auto& mv : prefix) {
     std::vector<int> want = mv;

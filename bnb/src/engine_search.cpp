@@ -363,25 +363,29 @@ bool Engine::setup(std::string& err) {
   lbs_.assign(depth_max, kInf);
   itrail_.reserve(4096);
   dtrail_.reserve(4096);
-  // Poll the termination about every few million operations: every 1024
-  // nodes on small instances, every node on huge ones (a node costs about
-  // one bound evaluation).
-  std::size_t widest = 0;
-  for (const auto& vo : veh_objs_) widest = std::max(widest, vo.size());
-  const double per_obj = !pred_off_.empty() ? 8.0 : !static_in_.empty() ? 2.0 : static_cast<double>(widest);
-  const double units = mst_ok_ ? static_cast<double>(unit_members_.size()) : 0.0;
-  const double node_cost = static_cast<double>(objs_.size()) * per_obj + units * units + static_cast<double>(N);
-  node_cost_ = node_cost;
-  long long interval = 1024;
-  while (interval > 1 && static_cast<double>(interval) * node_cost > 4e6) interval /= 2;
-  poll_mask_ = interval - 1;
+  set_poll_interval();
 
   return true;
 }
 
+// Poll the termination about every few million operations: every 1024
+// nodes on small instances, every node on huge ones (a node costs about one
+// bound evaluation, which the bound's tables make cheaper).
+void Engine::set_poll_interval() {
+  std::size_t widest = 0;
+  for (const auto& vo : veh_objs_) widest = std::max(widest, vo.size());
+  const double per_obj = !pred_off_.empty() ? 8.0 : !static_in_.empty() ? 2.0 : static_cast<double>(widest);
+  const double units = mst_ok_ ? static_cast<double>(unit_members_.size()) : 0.0;
+  const double node_cost = static_cast<double>(objs_.size()) * per_obj + units * units + static_cast<double>(nodes_.size());
+  node_cost_ = node_cost;
+  long long interval = 1024;
+  while (interval > 1 && static_cast<double>(interval) * node_cost > 4e6) interval /= 2;
+  poll_mask_ = interval - 1;
+}
+
 double Engine::root_bound_only() {
   std::string err;
-  if (!setup(err)) return 0.0;
+  if (!setup(err) || !bound_tables()) return 0.0;
   return bound();
 }
 
@@ -421,7 +425,9 @@ SearchResult Engine::run() {
   }
   const bool ub_given = o_.upper_bound.has_value() && std::isfinite(*o_.upper_bound);
   if (ub_given) prune_ = *o_.upper_bound;
-  const double root_lb = bound();
+  // The root's bound without the bound's tables first (a proven bound all
+  // the same); the full one once they are built, after the dive.
+  double root_lb = bound();
   st_.root_bound = root_lb;
 
   // Dominance pays off (and keys stay exact) on small instances only.
@@ -439,6 +445,15 @@ SearchResult Engine::run() {
   // only the root bound is proven (with an upper bound given, prune_ alone
   // would claim that nothing below it exists).
   if (stopped_ && stop_status_ != Status::Feasible) stop_lb_ = std::min(stop_lb_, root_lb);
+  if (o_.after_dive) o_.after_dive();
+  if (!stopped_ && !o_.first_incumbent_only) {
+    if (bound_tables()) {
+      root_lb = bound();
+      st_.root_bound = root_lb;
+    } else {
+      stop_lb_ = std::min(stop_lb_, root_lb);  // stopped while building them
+    }
+  }
   if (!stopped_ && !(o_.first_incumbent_only && have_)) {
     bnb_phase_ = true;
     stop_at_first_ = o_.first_incumbent_only;

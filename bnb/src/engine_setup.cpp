@@ -103,10 +103,18 @@ bool Engine::compile(std::string& err) {
   if (setup_halted()) return false;
   reach_tables();
   if (setup_halted()) return false;
-  if (!o_.first_incumbent_only) predecessor_lists();
-  if (setup_halted()) return false;
   mst_units();
   return !setup_halted();
+}
+
+bool Engine::bound_tables() {
+  if (o_.first_incumbent_only) return true;
+  predecessor_lists();
+  if (setup_halted()) return false;
+  mst_weights();
+  if (setup_halted()) return false;
+  set_poll_interval();
+  return true;
 }
 
 void Engine::atom_tables() {
@@ -298,23 +306,25 @@ void Engine::predecessor_lists() {
     }
     return;
   }
+  // Straight into preds_, objective by objective (each list sorted in
+  // place): no list per objective to allocate and copy.
   pred_off_.assign(objs_.size() + 1, 0);
-  std::vector<std::vector<std::pair<double, int>>> lists(objs_.size());
-  for (int v = 0; v < V_; ++v) {
-    const auto& vo = veh_objs_[v];
-    if (setup_halted()) return;
-    for (int j : vo) {
-      for (std::size_t q = 0; q < vo.size(); ++q) {
-        int jp = vo[q];
-        if (!can_precede(objs_[jp].atom, objs_[j].atom)) continue;
-        lists[j].push_back({travel(v, static_cast<int>(q), j), static_cast<int>(q)});
-      }
-      std::sort(lists[j].begin(), lists[j].end());
-    }
-  }
+  preds_.clear();
+  preds_.reserve(total);
   for (std::size_t j = 0; j < objs_.size(); ++j) {
-    pred_off_[j + 1] = pred_off_[j] + lists[j].size();
-    preds_.insert(preds_.end(), lists[j].begin(), lists[j].end());
+    if ((j & 63) == 0 && setup_halted()) {
+      pred_off_.clear();  // the bound goes on without them
+      preds_.clear();
+      return;
+    }
+    const int v = objs_[j].vehicle;
+    const auto& vo = veh_objs_[v];
+    const std::size_t begin = preds_.size();
+    for (std::size_t q = 0; q < vo.size(); ++q)
+      if (can_precede(objs_[vo[q]].atom, objs_[j].atom))
+        preds_.push_back({travel(v, static_cast<int>(q), static_cast<int>(j)), static_cast<int>(q)});
+    std::sort(preds_.begin() + static_cast<std::ptrdiff_t>(begin), preds_.end());
+    pred_off_[j + 1] = preds_.size();
   }
 }
 
@@ -336,6 +346,9 @@ void Engine::mst_units() {
       unit_members_.push_back({a});
     }
   }
+}
+
+void Engine::mst_weights() {
   const std::size_t U = unit_members_.size();
   if (U > kMaxUnits || o_.first_incumbent_only) return;
   unit_dur_.assign(U, kInf);

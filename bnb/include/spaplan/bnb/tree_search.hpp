@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,9 @@ struct SearchOptions {
   // The same for the greedy dive, which takes the cheapest whole joint move
   // where it can list them (the search below would list them at every node).
   std::size_t joint_eager_dive = 1'000'000;
+  // Testing: called once when the greedy dive has ended, before the bound's
+  // tables are built (e.g. to raise a stop flag exactly there).
+  std::function<void()> after_dive;
 };
 
 struct SearchStats {
