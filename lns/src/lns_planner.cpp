@@ -38,12 +38,15 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   if (auto s = o.values.get_int("seed")) lo.seed = static_cast<std::uint64_t>(*s);
   // A budget of rounds is exactly that many; without one, the rounds go on
   // until they stagnate (kStagnation, or 100 per atom, in a row without a
-  // new best plan) or a limit fires.
+  // new best plan) or a limit fires. Under a time limit a stagnation
+  // restarts from the best plan instead (a kick), so that the time given is
+  // used; without one the run stays as deterministic as its rounds.
   if (auto n = o.values.get_int("lns_iterations")) {
     lo.iterations = *n;
     lo.stagnation = 0;
   } else {
     lo.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
+    lo.restart = stop.time_left().has_value();
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
   if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;
@@ -71,6 +74,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
                                 {"met_bound", r.met_bound},         {"exact_repairs", r.stats.exact},
                                 {"exact_complete", r.stats.exact_complete}, {"exact_better", r.stats.exact_better},
                                 {"exact_timed", r.stats.exact_timed}, {"exact_nodes", r.stats.exact_nodes},
+                                {"restarts", r.stats.restarts},
                                 {"trajectory", rounds},
                                 {"trajectory_seconds", when},
                                 {"seconds_to_1pct", seconds_to_within(r.stats.trajectory, 0.01)}};
@@ -88,7 +92,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
   s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
-                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan)"});
+                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit)"});
   s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
   s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",
@@ -108,6 +112,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
              {"exact_better", StatKind::Count, "lns: exact repairs that beat the greedy repair of the same freed set"},
              {"exact_timed", StatKind::Count, "lns: candidates the exact repairs timed"},
              {"exact_nodes", StatKind::Count, "lns: placements the exact repairs looked at"},
+             {"restarts", StatKind::Count, "lns: restarts from the best plan after stagnation (under a time limit)"},
              {"trajectory", StatKind::List, "lns: [round, cost] of the starting plan and of every new best plan"},
              {"trajectory_seconds", StatKind::Seconds, "lns: when each entry of trajectory was found (list)"},
              {"seconds_to_1pct", StatKind::Seconds, "lns: time to the first plan within 1% of the final one"}};

@@ -185,6 +185,22 @@ Repaired exact_alternative_round(Ctx& c, const std::vector<double>& rank, detail
   return Repaired::Timed;
 }
 
+// A restart's start: the best plan with a large random part (a fifth to a
+// third of its atoms, at most 150) removed and re-inserted greedily with
+// noise; the best plan itself when a few tries give no timed plan.
+detail::Solution kicked(Ctx& c, const detail::Solution& best, int placed) {
+  const std::vector<double> rank = detail::global_order(best, c.ti);
+  const int lo = std::max(2, placed / 5), hi = std::max(lo, std::min(150, placed / 3));
+  for (int t = 0; t < 5; ++t) {
+    detail::Solution cand = best;
+    auto moved = detail::remove_atoms(Removal::Random, lo + c.rng.below(hi - lo + 1), cand, c.ti, c.legs, c.rng);
+    if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, &c.rng, c.o.waits))
+      continue;
+    if (timed(c.p, cand) == Repaired::Timed) return cand;
+  }
+  return best;
+}
+
 }  // namespace
 
 LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
@@ -235,7 +251,22 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       res.met_bound = true;
       break;
     }
-    if (o.stagnation > 0 && it - last_best >= o.stagnation) break;
+    if (o.stagnation > 0 && it - last_best >= o.stagnation) {
+      if (!o.restart) break;
+      // Stagnated with time left: again from the best plan, kicked, with
+      // the threshold as wide as after a new best.
+      cur = kicked(ctx, best, placed_in(best));
+      placed = placed_in(cur);
+      rank_fresh = false;
+      last_best = it;
+      ++res.stats.restarts;
+      if (cur.cost < best.cost - same(best.cost)) {
+        best = cur;
+        ++res.stats.improved;
+        res.stats.seconds_to_best = stop.elapsed();
+        res.stats.trajectory.push_back({res.stats.seconds_to_best, it, cur.cost});
+      }
+    }
     if (stop.should_stop(it)) {
       res.stopped = true;
       break;

@@ -8,9 +8,11 @@
 
 #include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/planners.hpp"
+#include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/lns/lns.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/schedule/stats.hpp"
+#include "spaplan/schedule/timing.hpp"
 #include "spaplan/schedule/verify.hpp"
 #include "spaplan/testing/instances.hpp"
 #include "spaplan/testing/random_specs.hpp"
@@ -216,4 +218,74 @@ TEST_CASE("lns: seconds_to_within") {
   CHECK(lns::seconds_to_within(t, 0.001) == 2.0);
   CHECK(lns::seconds_to_within(t, 1.0) == 0.1);
   CHECK(lns::seconds_to_within({}, 0.01) == 0);
+}
+
+namespace {
+
+// improve() from the greedy dive's plan, with the search's rounds and
+// restart rule given; the plan checked as a planner would.
+lns::LnsResult improved(const schedule::Problem& p, const lns::LnsOptions& o, const schedule::Termination& stop) {
+  bnb::SearchOptions dive;
+  dive.first_incumbent_only = true;
+  const bnb::SearchResult g = bnb::tree_search(p, dive, schedule::Termination());
+  REQUIRE(g.best);
+  lns::LnsResult r = lns::improve(p, *g.best, o, stop);
+  const schedule::Timing t = schedule::earliest_timing(p, r.best);
+  REQUIRE(t.feasible);
+  CHECK(t.cost == Approx(r.cost));
+  CHECK(r.cost <= r.stats.start_cost + 1e-9);
+  CHECK(schedule::verify(p, schedule::make_plan(p, r.best, t)).empty());
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("lns: a stagnation restarts from the best plan when asked, deterministically") {
+  for (const char* family : {"parallel", "sync", "mixed"}) {
+    auto in = generated(family, 4, 24, 5, mission::CostKind::Minmax);
+    INFO(family);
+    lns::LnsOptions o;
+    o.seed = 3;
+    o.iterations = 3000;
+    o.stagnation = 200;
+    // Without restarts the rounds end at the first stagnation.
+    const lns::LnsResult stops = improved(in.problem, o, schedule::Termination());
+    CHECK(stops.stats.restarts == 0);
+    o.restart = true;
+    const lns::LnsResult a = improved(in.problem, o, schedule::Termination());
+    const lns::LnsResult b = improved(in.problem, o, schedule::Termination());
+    if (a.met_bound) continue;  // optimal: nothing left to restart for
+    CHECK(stops.stats.iterations < 3000);
+    CHECK(a.stats.iterations == 3000);
+    CHECK(a.stats.restarts >= 1);
+    // Never worse than the run that stopped: the same rounds up to its end.
+    CHECK(a.cost <= stops.cost + 1e-9);
+    CHECK(a.cost == b.cost);
+    CHECK(a.stats.restarts == b.stats.restarts);
+    CHECK(a.stats.trajectory.size() == b.stats.trajectory.size());
+  }
+}
+
+TEST_CASE("lns: the planner restarts under a time limit only") {
+  auto in = generated("sync", 4, 24, 5, mission::CostKind::Minmax);
+  lns::LnsPlanner planner;
+  // No limit: the documented stagnation rule ends the run, no restart.
+  const auto plain = planner.solve(in.problem, {}, schedule::Termination());
+  REQUIRE(plain.plan);
+  CHECK(plain.plan->stats["restarts"].get<long long>() == 0);
+  const long long rounds = plain.plan->stats["iterations"].get<long long>();
+  // A time limit that does not fire, and a node limit (rounds) well past
+  // the stagnation: the rounds go on through restarts up to the node limit.
+  // (Not bit-for-bit: under a time limit the acceptance margin also shrinks
+  // with the time used.)
+  const auto timed = planner.solve(
+      in.problem, {}, schedule::Termination::time_limit(3600) | schedule::Termination::node_limit(3 * rounds + 10000));
+  REQUIRE(timed.plan);
+  if (timed.status != Status::Optimal) {
+    CHECK(timed.status == Status::NodeLimit);
+    CHECK(timed.plan->stats["restarts"].get<long long>() >= 1);
+    CHECK(timed.plan->stats["iterations"].get<long long>() > rounds);
+  }
+  CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
+  CHECK(schedule::verify(in.problem, *timed.plan).empty());
 }

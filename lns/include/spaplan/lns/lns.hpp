@@ -22,6 +22,10 @@ struct LnsOptions {
   long long iterations = std::numeric_limits<long long>::max();
   // And after this many rounds in a row without a new best plan (0: never).
   long long stagnation = 2000;
+  // Instead of ending there: restart from the best plan, kicked by a large
+  // random removal and a noised greedy repair, and go on until `iterations`
+  // or `stop` (LnsPlanner: under a time limit).
+  bool restart = false;
   // A proven lower bound on the optimum: the rounds end when a plan meets it.
   std::optional<double> lower_bound;
   // Freed sets of at most this many objectives may be repaired exactly (the
@@ -54,6 +58,7 @@ struct LnsStats {
   long long exact_better = 0;    // of those, the exact repair beat the greedy one
   long long exact_timed = 0;     // candidates the exact repairs timed
   long long exact_nodes = 0;     // placements the exact repairs looked at
+  long long restarts = 0;        // restarts after stagnation (LnsOptions::restart)
   std::vector<TrajectoryPoint> trajectory;  // every new best plan, in order
 };
 
