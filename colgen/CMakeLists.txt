@@ -2,6 +2,7 @@
 # routes, ng-route pricing, Lagrangian bound); used by `exact`.
 spaplan_add_library(colgen
   src/graph.cpp
+  src/heads.cpp
   src/pricing.cpp
   src/master.cpp
   src/route_bound.cpp

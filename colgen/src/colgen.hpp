@@ -26,6 +26,11 @@ struct Objective {
   int option = 0;
   double dur = 0;
   mission::Point entry, exit;
+  // A lower bound on the atom's start in every feasible plan (-inf: none
+  // that could make this vehicle wait), and minmax: on the time from its
+  // end to the mission's end (0: none). heads.cpp.
+  double head = -kInf;
+  double tail = 0;
 };
 
 // What vehicle v may fly, and the leg times the timing uses
@@ -37,6 +42,7 @@ struct VehicleGraph {
   double ready = 0;
   double empty_cost = 0;  // completion when v flies nothing
   int max_visits = 0;     // atoms v may fly: no elementary route has more
+  bool waits = false;     // some head can make v wait (the labels' dominance then compares times)
   int n() const { return static_cast<int>(nodes.size()); }
   double arc(int i, int j) const { return leg[static_cast<std::size_t>(i) * nodes.size() + j]; }
 };
@@ -50,14 +56,36 @@ constexpr std::size_t kMaxLegs = std::size_t{16} << 20;
 // the tables would pass kMaxLegs entries.
 bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const schedule::Termination& stop,
                   std::vector<VehicleGraph>& out);
+// Sets the nodes' heads (and, with minmax_tails, tails) from the term's
+// order structure and the graphs' leg tables.
+void set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<VehicleGraph>& g);
 NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, int size);
 
 // A column: one route of one vehicle (nodes of its graph, in order).
 struct Column {
   int vehicle = -1;
   std::vector<int> nodes;
-  double cost = 0;  // ready + legs + durations (empty route: empty_cost)
+  double cost = 0;  // route_cost (empty route: empty_cost)
 };
+
+// A route's clock after an objective: when it ends (ready, legs, waits for
+// heads, durations) and the route's cost so far: the latest end plus tail
+// over its objectives (without tails: the end). The one formula of the
+// labelling and of the master's column costs.
+struct Clock {
+  double t = 0;
+  double cost = 0;
+};
+inline Clock first_step(const VehicleGraph& g, int j) {
+  const Objective& ob = g.nodes[j];
+  const double t = std::max(g.ready + g.start_leg[j], ob.head) + ob.dur;
+  return {t, t + ob.tail};
+}
+inline Clock next_step(const VehicleGraph& g, const Clock& c, int i, int j) {
+  const Objective& ob = g.nodes[j];
+  const double t = std::max(c.t + g.arc(i, j), ob.head) + ob.dur;
+  return {t, std::max(c.cost, t + ob.tail)};
+}
 double route_cost(const VehicleGraph& g, const std::vector<int>& nodes);
 // Routes up to this cost count as within a cap T (a superset: rounding).
 inline double cap_limit(double T) { return T + 1e-9 * std::max(1.0, std::abs(T)); }

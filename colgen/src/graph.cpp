@@ -63,6 +63,7 @@ bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const 
       for (std::size_t j = 0; j < n; ++j) g.leg[i * n + j] = m.travel_time(v, g.nodes[i].exit, g.nodes[j].entry);
     }
   }
+  if (o.heads) set_heads(p, p.cost == mission::CostKind::Minmax, out);
   return true;
 }
 
@@ -97,10 +98,10 @@ NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, i
 
 double route_cost(const VehicleGraph& g, const std::vector<int>& nodes) {
   if (nodes.empty()) return g.empty_cost;
-  double t = g.ready + g.start_leg[nodes[0]] + g.nodes[nodes[0]].dur;
-  // Summed as the labelling sums them (a cap compares the same doubles).
-  for (std::size_t i = 1; i < nodes.size(); ++i) t = t + g.arc(nodes[i - 1], nodes[i]) + g.nodes[nodes[i]].dur;
-  return t;
+  // Stepped as the labelling steps (a cap compares the same doubles).
+  Clock c = first_step(g, nodes[0]);
+  for (std::size_t i = 1; i < nodes.size(); ++i) c = next_step(g, c, nodes[i - 1], nodes[i]);
+  return c.cost;
 }
 
 }  // namespace spaplan::colgen::detail

@@ -111,7 +111,7 @@ MasterLp::MasterLp(const schedule::Problem& p, const std::vector<VehicleGraph>& 
     double worst = 0;
     for (const auto& vg : g)
       for (int j = 0; j < vg.n(); ++j)
-        if (vg.nodes[j].atom == a) worst = std::max(worst, std::abs(vg.ready) + vg.start_leg[j] + vg.nodes[j].dur);
+        if (vg.nodes[j].atom == a) worst = std::max(worst, std::abs(vg.ready) + route_cost(vg, {j}) - vg.ready);
     sum += worst;
   }
   M.big_m = 10 * (1 + sum);

@@ -16,11 +16,25 @@ struct Label {
   int node = -1;
   int visits = 0;
   std::uint32_t mem = 0;  // bits over ng[atom of node]
-  double cost = 0;        // reduced cost so far
-  double real = 0;        // the route's cost so far (for a cap)
+  double cost = 0;        // the reduced cost of the route ending here: weight * clock.cost + dual
+  double dual = 0;        // minus the atoms' prices so far
+  Clock clock;            // its end and its cost (for a cap)
   int parent = -1;
   bool alive = true;
 };
+
+// Whether E dominates L (same node): every completion of L costs E's
+// completion at least as much and, at a cap, fits wherever L's does. A
+// completion's reduced cost is dual + w * max(M, F(t)) with M the cost so
+// far and F non-decreasing in the end t; with no heads F(t) - t is a
+// constant, with heads F has slope at most 1 (a wait absorbs lateness).
+bool dominates(const Label& E, const Label& L, double w, bool waits, bool cap) {
+  if (!(E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0)) return false;
+  if (waits ? !(E.dual + w * std::max(0.0, E.clock.t - L.clock.t) <= L.dual)
+            : !(E.dual + w * E.clock.t <= L.dual + w * L.clock.t))
+    return false;
+  return !cap || (E.clock.t <= L.clock.t && E.clock.cost <= L.clock.cost);
+}
 
 int ng_pos(const std::vector<int>& set, int atom) {
   for (std::size_t i = 0; i < set.size(); ++i)
@@ -124,24 +138,22 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   std::vector<Label> all;
   std::vector<std::vector<int>> bucket(n);
   std::vector<int> layer, next;
+  const bool capped = cap.has_value();
   auto offer = [&](Label L) -> bool {
-    if (L.real > limit) return true;  // over the cap: no route through it is allowed
-    // Pruned: no completion of it gets below the threshold.
-    if (L.cost + h.at(K - L.visits, L.node) >= threshold()) {
+    if (L.clock.cost > limit) return true;  // over the cap: no route through it is allowed
+    // Pruned: no completion of it gets below the threshold (its cost is at
+    // least its end, which grows by at least the walk's legs and durations).
+    if (L.dual + w * L.clock.t + h.at(K - L.visits, L.node) >= threshold()) {
       best = std::min(best, L.cost);
       return true;
     }
     auto& b = bucket[L.node];
-    for (int e : b) {
-      const Label& E = all[e];
-      if (E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0 && (!cap || E.real <= L.real))
-        return true;
-    }
+    for (int e : b)
+      if (dominates(all[e], L, w, g.waits, capped)) return true;
     const int idx = static_cast<int>(all.size());
     for (int e : b) {
       Label& E = all[e];
-      if (E.alive && E.visits >= L.visits && E.cost >= L.cost && (L.mem & ~E.mem) == 0 && (!cap || E.real >= L.real))
-        E.alive = false;
+      if (E.alive && dominates(L, E, w, g.waits, capped)) E.alive = false;
     }
     all.push_back(L);
     b.push_back(idx);
@@ -154,8 +166,10 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     return static_cast<long long>(all.size()) <= o.max_labels;
   };
   bool ok = true;
-  for (int j = 0; j < n && ok; ++j)
-    ok = offer({j, 1, 1U, sv[j], g.ready + g.start_leg[j] + g.nodes[j].dur, -1, true});
+  auto label = [&](int j, int visits, std::uint32_t mem, double dual, Clock c, int parent) {
+    return Label{j, visits, mem, w * c.cost + dual, dual, c, parent, true};
+  };
+  for (int j = 0; j < n && ok; ++j) ok = offer(label(j, 1, 1U, -d.pi[g.nodes[j].atom], first_step(g, j), -1));
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -178,8 +192,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
             const int p = ng_pos(nb, na[i]);
             if (p > 0) mem |= 1U << p;
           }
-        ok = offer({k, from.visits + 1, mem, from.cost + w * g.arc(from.node, k) + nv[k],
-                    from.real + g.arc(from.node, k) + g.nodes[k].dur, li, true});
+        ok = offer(label(k, from.visits + 1, mem, from.dual - d.pi[b], next_step(g, from.clock, from.node, k), li));
       }
     }
   }

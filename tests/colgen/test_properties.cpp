@@ -2,7 +2,8 @@
 // Lagrangian bound of every round, never exceed enumerate's optimum, for
 // every travel model (euclid; visibility with keep-out zones; dubins with
 // headings), task kind, objective, meaning of `.`, windows and `~`, and
-// under replan-like start states (against the tree search's optimum).
+// under replan-like start states (against the tree search's optimum); also
+// on terms with a top-level `.` or `S`, where heads and tails bite.
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
@@ -39,7 +40,10 @@ std::string task_json(int t, int side, const std::string& elig) {
 
 // A random mission under `travel`; null when the draw is no valid scenario
 // (a point inside a zone, say).
-std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms, bool may_time = true) {
+// With `ordered`, the term is two random subterms joined by `.`, `S` or
+// `S[d]`, so that the order structure (heads and tails) always matters.
+std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms, bool may_time = true,
+                                        bool ordered = false) {
   const int side = travel == "dubins" ? 500 : 1000;
   auto coord = [side] { return *rc::gen::inRange(0, side); };
   const int V = *rc::gen::inRange(1, 4);
@@ -66,8 +70,15 @@ std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms
     }
   zones += "]";
   const bool timed = may_time && *rc::gen::inRange(0, 3) == 0;
-  const std::string spec =
-      testing::gen_term_text(testing::gen_atoms(*rc::gen::inRange(1, max_atoms + 1), eligible), timed, 200, 40);
+  std::string spec;
+  if (ordered) {
+    const int n1 = *rc::gen::inRange(1, max_atoms), n2 = *rc::gen::inRange(1, max_atoms - n1 + 1);
+    const std::string left = testing::gen_term_text(testing::gen_atoms(n1, eligible), timed, 200, 40);
+    const std::string right = testing::gen_term_text(testing::gen_atoms(n2, eligible), timed, 200, 40);
+    spec = fmt::format("({}) {} ({})", left, *rc::gen::element<std::string>(".", "S", "S[30]"), right);
+  } else {
+    spec = testing::gen_term_text(testing::gen_atoms(*rc::gen::inRange(1, max_atoms + 1), eligible), timed, 200, 40);
+  }
   const std::string objective = *rc::gen::element<std::string>("cumulative", "minmax");
   const std::string dot = *rc::gen::element<std::string>("completion", "assignment");
   const std::string text = fmt::format(
@@ -80,8 +91,8 @@ std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms
 
 bool below(double bound, double opt) { return bound <= opt + 1e-6 * std::max(1.0, std::abs(opt)); }
 
-void check_bound(const char* travel) {
-  auto o = draw(travel, 6);
+void check_bound(const char* travel, bool ordered = false) {
+  auto o = draw(travel, 6, true, ordered);
   RC_PRE(static_cast<bool>(o));
   const auto& p = o->problem;
   RC_PRE(schedule::enumerate_candidates(p) <= 20000.0);
@@ -100,6 +111,14 @@ void check_bound(const char* travel) {
   for (double b : r.iteration_bounds) RC_ASSERT(below(b, opt));
   RC_TAG(r.converged ? "converged" : r.status);
   if (r.cap_bound) RC_TAG("cap bound");
+  // Whether heads and tails raised the bound over the plain relaxation
+  // (so that the draws exercise them).
+  colgen::RouteBoundOptions plain = co;
+  plain.heads = false;
+  const auto q = colgen::route_bound(p, plain);
+  RC_ASSERT(q.valid);
+  RC_ASSERT(below(q.bound, opt));
+  if (r.bound > q.bound + 1e-6 * std::max(1.0, q.bound)) RC_TAG("heads raised it");
 }
 
 void check_starts() {
@@ -133,4 +152,10 @@ TEST_CASE("colgen: the bound never exceeds the optimum on random missions") {
   rc::prop("visibility with zones", [] { check_bound("visibility"); });
   rc::prop("dubins", [] { check_bound("dubins"); });
   rc::prop("start states", [] { check_starts(); });
+}
+
+TEST_CASE("colgen: with heads and tails the bound never exceeds the optimum on ordered terms") {
+  rc::prop("euclid", [] { check_bound("euclid", true); });
+  rc::prop("visibility with zones", [] { check_bound("visibility", true); });
+  rc::prop("dubins", [] { check_bound("dubins", true); });
 }

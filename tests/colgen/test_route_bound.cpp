@@ -135,3 +135,41 @@ TEST_CASE("colgen: pricing past its label budgets still bounds (the walk relaxat
     CHECK(s.bound <= opt * (1 + 1e-9));
   }
 }
+
+TEST_CASE("colgen: heads and tails make one-atom-per-vehicle chains exact") {
+  for (auto cost : {mission::CostKind::Cumulative, mission::CostKind::Minmax})
+    for (const char* spec : {"A@v1 . B@v2 . C@v3", "A@v1 S (B@v2 || C@v3)", "A@v1 S[40] B@v2 . C@v3"}) {
+      INFO(spec << (cost == mission::CostKind::Minmax ? " minmax" : " cumulative"));
+      auto f = testing::make_instance(kVehicles, kTasks, spec, cost);
+      const double opt = optimum(f.problem);
+      // Each vehicle's one route waits exactly as the plan does: the LP is
+      // integral and every wait is a head.
+      const auto r = colgen::route_bound(f.problem);
+      REQUIRE(r.valid);
+      CHECK(r.converged);
+      CHECK(testing::same_cost(r.bound, opt));
+      // Without heads the order is relaxed away, and the bound is lower.
+      colgen::RouteBoundOptions plain;
+      plain.heads = false;
+      const auto q = colgen::route_bound(f.problem, plain);
+      REQUIRE(q.valid);
+      CHECK(q.bound < opt - 1);
+      // Under `.` as assignment order the `.` ties no times: still below.
+      auto g = testing::make_instance(kVehicles, kTasks, spec, cost, mission::DotSemantics::Assignment);
+      const auto s = colgen::route_bound(g.problem);
+      REQUIRE(s.valid);
+      CHECK(s.bound <= optimum(g.problem) * (1 + 1e-9));
+    }
+}
+
+TEST_CASE("colgen: heads and tails: work after an atom on another vehicle counts") {
+  // v1 flies A, then B (on v2) and D (on v3) must follow it: the mission
+  // ends no earlier than A's end plus the longer of the two durations.
+  auto f = testing::make_instance(kVehicles, kTasks, "A@v1 . (B@v2 || D@v3)", mission::CostKind::Minmax);
+  const double opt = optimum(f.problem);
+  const auto r = colgen::route_bound(f.problem);
+  REQUIRE(r.valid);
+  CHECK(r.bound <= opt * (1 + 1e-9));
+  // v1 reaches A (500 m at 10 m/s) and flies it for 30 s; D lasts 45 s.
+  CHECK(r.bound >= 50 + 30 + 45 - 1e-6);
+}

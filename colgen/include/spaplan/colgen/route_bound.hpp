@@ -32,6 +32,9 @@ struct RouteBoundOptions {
   std::optional<schedule::Assignment> initial;
   // A known plan cost (upper bound on the optimum): caps the minmax Z.
   std::optional<double> upper_bound;
+  // Heads (release times from the term's order) and, for minmax, tails in
+  // the route costs (docs/algorithms.md); false: the plain relaxation.
+  bool heads = true;
   // ng-neighbourhood size (the atom itself included).
   int ng_size = 8;
   // Deterministic budgets: master iterations, and labels per pricing of one
