@@ -57,8 +57,10 @@ constexpr std::size_t kMaxLegs = std::size_t{16} << 20;
 bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const schedule::Termination& stop,
                   std::vector<VehicleGraph>& out);
 // Sets the nodes' heads (and, with minmax_tails, tails) from the term's
-// order structure and the graphs' leg tables.
-void set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<VehicleGraph>& g);
+// order structure and the graphs' leg tables; false when none of them can
+// change a route's cost.
+bool set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<VehicleGraph>& g);
+void clear_heads(std::vector<VehicleGraph>& g);  // back to the plain costs
 NgSets ng_sets(const schedule::Problem& p, const std::vector<VehicleGraph>& g, int size);
 
 // A column: one route of one vehicle (nodes of its graph, in order).
@@ -131,6 +133,8 @@ class MasterLp {
   MasterLp(const schedule::Problem& p, const std::vector<VehicleGraph>& g, std::optional<double> upper_bound);
   ~MasterLp();
   void add(Column c);
+  // The columns' costs again from the graphs (after their heads changed).
+  void recost();
   long long columns() const;
   // cap: the feasibility master at T (minmax): routes of cost <= T only,
   // phase-1 objective (the artificials' total).

@@ -63,7 +63,6 @@ bool build_graphs(const schedule::Problem& p, const RouteBoundOptions& o, const 
       for (std::size_t j = 0; j < n; ++j) g.leg[i * n + j] = m.travel_time(v, g.nodes[i].exit, g.nodes[j].entry);
     }
   }
-  if (o.heads) set_heads(p, p.cost == mission::CostKind::Minmax, out);
   return true;
 }
 

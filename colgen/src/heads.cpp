@@ -179,7 +179,7 @@ std::vector<double> reach(const VehicleGraph& g) {
 
 }  // namespace
 
-void set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<VehicleGraph>& g) {
+bool set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<VehicleGraph>& g) {
   Pass P;
   P.completion = p.dot == mission::DotSemantics::Completion;
   const int A = p.atom_count();
@@ -196,6 +196,7 @@ void set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<Vehicl
   }
   P.heads(p.term, -kInf, -kInf, -kInf);
   if (minmax_tails) P.tails(p.term, 0.0);
+  bool any = false;
   for (std::size_t v = 0; v < g.size(); ++v) {
     VehicleGraph& vg = g[v];
     vg.waits = false;
@@ -209,6 +210,18 @@ void set_heads(const schedule::Problem& p, bool minmax_tails, std::vector<Vehicl
       vg.waits = vg.waits || ob.head > -kInf;
       const double q = P.tail[ob.atom];
       ob.tail = std::isfinite(q) && q > 0 ? q : 0.0;
+      any = any || ob.head > -kInf || ob.tail > 0;
+    }
+  }
+  return any;
+}
+
+void clear_heads(std::vector<VehicleGraph>& g) {
+  for (auto& vg : g) {
+    vg.waits = false;
+    for (auto& ob : vg.nodes) {
+      ob.head = -kInf;
+      ob.tail = 0;
     }
   }
 }

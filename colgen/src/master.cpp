@@ -42,6 +42,7 @@ struct Master {
   std::vector<Fixed> fixed;  // x_a (by atom), then y of operator nodes, then Z (minmax)
   int z = -1;                // index of Z in `fixed`
   double big_m = 1;
+  void set_big_m();  // the artificials' cost: ten times a cover by one-objective routes
 
   int add_row(bool le, double rhs) {
     rows.push_back({le, rhs});
@@ -106,15 +107,24 @@ MasterLp::MasterLp(const schedule::Problem& p, const std::vector<VehicleGraph>& 
     for (int v = 0; v < M.V; ++v) Z.rows.push_back({M.zrow0 + v, -1});
     M.fixed.push_back(std::move(Z));
   }
+  M.set_big_m();
+}
+
+void Master::set_big_m() {
   double sum = 0;
-  for (int a = 0; a < M.A; ++a) {
+  for (int a = 0; a < A; ++a) {
     double worst = 0;
-    for (const auto& vg : g)
+    for (const auto& vg : *g)
       for (int j = 0; j < vg.n(); ++j)
         if (vg.nodes[j].atom == a) worst = std::max(worst, std::abs(vg.ready) + route_cost(vg, {j}) - vg.ready);
     sum += worst;
   }
-  M.big_m = 10 * (1 + sum);
+  big_m = 10 * (1 + sum);
+}
+
+void MasterLp::recost() {
+  for (Column& c : m_->cols) c.cost = route_cost((*m_->g)[c.vehicle], c.nodes);
+  m_->set_big_m();
 }
 
 MasterLp::~MasterLp() = default;

@@ -23,17 +23,26 @@ struct Label {
   bool alive = true;
 };
 
+// What dominance compares, kept in the node's bucket (contiguous: the scans
+// over a bucket are most of the pricing's time).
+struct Key {
+  double cost = 0, dual = 0, t = 0, m = 0;
+  std::uint32_t mem = 0;
+  int visits = 0;
+  int idx = -1;  // the label
+};
+Key key_of(const Label& L, int idx) { return {L.cost, L.dual, L.clock.t, L.clock.cost, L.mem, L.visits, idx}; }
+
 // Whether E dominates L (same node): every completion of L costs E's
 // completion at least as much and, at a cap, fits wherever L's does. A
 // completion's reduced cost is dual + w * max(M, F(t)) with M the cost so
 // far and F non-decreasing in the end t; with no heads F(t) - t is a
 // constant, with heads F has slope at most 1 (a wait absorbs lateness).
-bool dominates(const Label& E, const Label& L, double w, bool waits, bool cap) {
-  if (!(E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0)) return false;
-  if (waits ? !(E.dual + w * std::max(0.0, E.clock.t - L.clock.t) <= L.dual)
-            : !(E.dual + w * E.clock.t <= L.dual + w * L.clock.t))
+bool dominates(const Key& E, const Key& L, double w, bool waits, bool cap) {
+  if (!(E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0)) return false;
+  if (waits ? !(E.dual + w * std::max(0.0, E.t - L.t) <= L.dual) : !(E.dual + w * E.t <= L.dual + w * L.t))
     return false;
-  return !cap || (E.clock.t <= L.clock.t && E.clock.cost <= L.clock.cost);
+  return !cap || (E.t <= L.t && E.m <= L.m);
 }
 
 int ng_pos(const std::vector<int>& set, int atom) {
@@ -136,7 +145,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   };
 
   std::vector<Label> all;
-  std::vector<std::vector<int>> bucket(n);
+  std::vector<std::vector<Key>> bucket(n);
   std::vector<int> layer, next;
   const bool capped = cap.has_value();
   auto offer = [&](Label L) -> bool {
@@ -148,15 +157,21 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       return true;
     }
     auto& b = bucket[L.node];
-    for (int e : b)
-      if (dominates(all[e], L, w, g.waits, capped)) return true;
     const int idx = static_cast<int>(all.size());
-    for (int e : b) {
-      Label& E = all[e];
-      if (E.alive && dominates(L, E, w, g.waits, capped)) E.alive = false;
+    const Key k = key_of(L, idx);
+    for (const Key& e : b)
+      if (dominates(e, k, w, g.waits, capped)) return true;
+    // The labels L dominates leave the bucket and die.
+    std::size_t keep_n = 0;
+    for (std::size_t q = 0; q < b.size(); ++q) {
+      if (dominates(k, b[q], w, g.waits, capped))
+        all[b[q].idx].alive = false;
+      else
+        b[keep_n++] = b[q];
     }
+    b.resize(keep_n);
     all.push_back(L);
-    b.push_back(idx);
+    b.push_back(k);
     next.push_back(idx);
     note(L.cost, idx);
     if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {

@@ -15,6 +15,8 @@ namespace {
 
 // Labels per vehicle of the quick pricing pass.
 constexpr long long kQuickLabels = 20000;
+// The phase with heads: labels, as a multiple of the plain phase's.
+constexpr long long kHeadsLabels = 4;
 
 // Routes of a given assignment, as columns (steps the graphs do not hold
 // are skipped: the column is then just another route).
@@ -50,6 +52,7 @@ struct Context {
   const schedule::Termination& stop;
   MasterLp& lp;
   RouteBoundResult& r;
+  long long label_cap;  // labels over the whole run past which no round starts
 };
 
 Round round(Context& c, std::optional<double> cap) {
@@ -58,7 +61,7 @@ Round round(Context& c, std::optional<double> cap) {
     out.status = schedule::to_string(c.stop.reason());
     return out;
   }
-  if (c.r.labels >= c.o.max_total_labels) {
+  if (c.r.labels >= c.label_cap) {
     out.status = "label_budget";
     out.message = "the pricing used its label budget";
     return out;
@@ -160,6 +163,31 @@ double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
   return proven;
 }
 
+// Rounds until convergence or a limit; raises `best`.
+void run(Context& c, double& best) {
+  RouteBoundResult& r = c.r;
+  r.status = "iteration_limit";
+  r.converged = false;
+  for (int it = 0; it < c.o.max_iterations; ++it) {
+    Round rd = round(c, std::nullopt);
+    r.lp_value = rd.lp;
+    if (!rd.done) {
+      r.status = rd.status;
+      r.message = rd.message;
+      break;
+    }
+    ++r.iterations;
+    r.iteration_bounds.push_back(rd.L);
+    best = std::max(best, rd.L);
+    if (!advance(c, rd)) {
+      r.status = rd.status;
+      r.message = rd.message;
+      r.converged = rd.status == "converged";
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions& o,
@@ -191,26 +219,39 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
     for (int j = 0; j < g[v].n(); ++j) lp.add({v, {j}, route_cost(g[v], {j})});
   }
   if (o.initial) initial_columns(*o.initial, g, lp);
-  Context c{g, ng, o, stop, lp, r};
+  Context c{g, ng, o, stop, lp, r, o.max_total_labels};
 
+  // First the plain relaxation (fast labelling: no waits), then, when
+  // heads or tails change any route's cost, the same master recosted with
+  // them; every round's Lagrangian bound is valid for the problem, so the
+  // best over both phases is reported. The second phase's labelling is
+  // slower (weaker dominance): it gets kHeadsLabels times the first
+  // phase's labels (and under a time limit half the time left); when it
+  // does not converge within them the graphs go back to the plain costs
+  // for the cap bisection.
   double best = -kInf;
-  r.status = "iteration_limit";
-  for (int it = 0; it < o.max_iterations; ++it) {
-    Round rd = round(c, std::nullopt);
-    r.lp_value = rd.lp;
-    if (!rd.done) {
-      r.status = rd.status;
-      r.message = rd.message;
-      break;
-    }
-    ++r.iterations;
-    r.iteration_bounds.push_back(rd.L);
-    best = std::max(best, rd.L);
-    if (!advance(c, rd)) {
-      r.status = rd.status;
-      r.message = rd.message;
-      r.converged = rd.status == "converged";
-      break;
+  run(c, best);
+  const bool more = r.converged || r.status == "stalled" || r.status == "iteration_limit";
+  if (o.heads && more && set_heads(p, p.cost == mission::CostKind::Minmax, g)) {
+    const std::string plain_status = r.status, plain_message = r.message;
+    const bool plain_converged = r.converged;
+    lp.recost();
+    r.heads = true;
+    r.plain_bound = best;
+    // Under a time limit, also at most half of the time left (the rest is
+    // the bisection's); without one only the label budget (deterministic).
+    const std::optional<double> left = stop.time_left();
+    const schedule::Termination share = left ? stop | schedule::Termination::time_limit(0.5 * *left) : stop;
+    Context ch{g, ng, o, share, lp, r,
+               std::min(o.max_total_labels, r.labels + kHeadsLabels * std::max(r.labels, 100000LL))};
+    run(ch, best);
+    r.heads_status = r.status;
+    if (!(r.converged || r.status == "stalled")) {
+      clear_heads(g);
+      lp.recost();
+      r.status = plain_status;
+      r.message = plain_message;
+      r.converged = plain_converged;
     }
   }
   if (p.cost == mission::CostKind::Minmax && o.upper_bound && o.cap_steps > 0 && std::isfinite(best) &&

@@ -104,11 +104,15 @@ void check_bound(const char* travel, bool ordered = false) {
   // over caps (whose proofs must stay below it).
   colgen::RouteBoundOptions co;
   if (*rc::gen::arbitrary<bool>()) co.upper_bound = opt;
+  // Sometimes few rounds: phase 2 (heads) then stops unconverged and the
+  // graphs go back to the plain costs.
+  if (*rc::gen::inRange(0, 4) == 0) co.max_iterations = *rc::gen::inRange(1, 4);
   const auto r = colgen::route_bound(p, co);
   RC_LOG() << "optimum " << opt << " bound " << r.bound << " " << r.status << " after " << r.iterations << "\n";
   RC_ASSERT(r.valid);
   RC_ASSERT(below(r.bound, opt));
   for (double b : r.iteration_bounds) RC_ASSERT(below(b, opt));
+  if (r.heads) RC_ASSERT(r.bound >= r.plain_bound);
   RC_TAG(r.converged ? "converged" : r.status);
   if (r.cap_bound) RC_TAG("cap bound");
   // Whether heads and tails raised the bound over the plain relaxation

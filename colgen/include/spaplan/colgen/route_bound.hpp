@@ -1,8 +1,9 @@
 // A lower bound on the optimum from the LP relaxation of a set-partitioning
 // model over vehicle routes, solved by column generation (docs/algorithms.md,
 // "Column-generation bound"). Cross-vehicle timing (`.` between vehicles,
-// `S`, windows, `~`) is relaxed: the bound holds for both meanings of `.`
-// and at the vehicles' nominal speeds.
+// `S`, windows, `~`) is relaxed except for static heads (earliest starts)
+// and, for minmax, tails in the route costs: the bound holds for both
+// meanings of `.` and at the vehicles' nominal speeds.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -66,6 +67,9 @@ struct RouteBoundResult {
   std::optional<double> cap_bound;       // minmax: the largest cap proven infeasible, when above them
   std::string cap_status;                // the bisection: done, or why it stopped (empty: not run)
   long long cap_rounds = 0;              // rounds at caps
+  bool heads = false;                    // a second phase ran with heads and tails (they change some route)
+  double plain_bound = 0;                // then: the best bound of the first phase (without them)
+  std::string heads_status;              // then: how it ended (when not converged, status is the first phase's)
 };
 
 // The bound for p. Polls `stop` (flag and clock) between rounds and inside
