@@ -281,6 +281,8 @@ void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stat
   stats["cg_columns"] = r.columns;
   stats["cg_cap_rounds"] = r.cap_rounds;
   stats["cg_cap_bound"] = r.cap_bound ? nlohmann::json(*r.cap_bound) : nlohmann::json(nullptr);
+  stats["cg_heads"] = r.heads ? r.heads_status : "none";
+  stats["cg_plain_bound"] = r.heads ? nlohmann::json(r.plain_bound) : nlohmann::json(nullptr);
   stats["cg_seconds"] = seconds;
 }
 
@@ -292,6 +294,9 @@ std::vector<schedule::StatSpec> stat_specs() {
           {"cg_columns", StatKind::Count, "route columns in the master at the end"},
           {"cg_cap_rounds", StatKind::Count, "minmax: rounds of the bisection over caps on route costs"},
           {"cg_cap_bound", StatKind::Number, "minmax: the largest cap proven infeasible, when it raised the bound"},
+          {"cg_heads", StatKind::Text,
+           "the phase with heads and tails: none (they change no route), or how it ended (converged, label_budget, ...)"},
+          {"cg_plain_bound", StatKind::Number, "the bound of the plain phase, when a phase with heads followed"},
           {"cg_seconds", StatKind::Seconds, "time in column generation"}};
 }
 

@@ -78,8 +78,8 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
                              const schedule::Termination& stop = schedule::Termination());
 
 // The stats a planner writes for a run (cg_bound, null when !valid;
-// cg_status, cg_iterations, cg_columns, cg_cap_rounds, cg_cap_bound and
-// cg_seconds), and their declarations for PlannerSpecs::stats: one list
+// cg_status, cg_iterations, cg_columns, cg_cap_rounds, cg_cap_bound,
+// cg_heads, cg_plain_bound and cg_seconds), and their declarations for PlannerSpecs::stats: one list
 // for `exact` and `bnb --cg-bound`.
 void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stats);
 std::vector<schedule::StatSpec> stat_specs();
