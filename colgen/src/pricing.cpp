@@ -16,11 +16,34 @@ struct Label {
   int node = -1;
   int visits = 0;
   std::uint32_t mem = 0;  // bits over ng[atom of node]
-  double cost = 0;        // reduced cost so far
-  double real = 0;        // the route's cost so far (for a cap)
+  double cost = 0;        // the reduced cost of the route ending here: weight * clock.cost + dual
+  double dual = 0;        // minus the atoms' prices so far
+  Clock clock;            // its end and its cost (for a cap)
   int parent = -1;
   bool alive = true;
 };
+
+// What dominance compares, kept in the node's bucket (contiguous: the scans
+// over a bucket are most of the pricing's time).
+struct Key {
+  double cost = 0, dual = 0, t = 0, m = 0;
+  std::uint32_t mem = 0;
+  int visits = 0;
+  int idx = -1;  // the label
+};
+Key key_of(const Label& L, int idx) { return {L.cost, L.dual, L.clock.t, L.clock.cost, L.mem, L.visits, idx}; }
+
+// Whether E dominates L (same node): every completion of L costs E's
+// completion at least as much and, at a cap, fits wherever L's does. A
+// completion's reduced cost is dual + w * max(M, F(t)) with M the cost so
+// far and F non-decreasing in the end t; with no heads F(t) - t is a
+// constant, with heads F has slope at most 1 (a wait absorbs lateness).
+bool dominates(const Key& E, const Key& L, double w, bool waits, bool cap) {
+  if (!(E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0)) return false;
+  if (waits ? !(E.dual + w * std::max(0.0, E.t - L.t) <= L.dual) : !(E.dual + w * E.t <= L.dual + w * L.t))
+    return false;
+  return !cap || (E.t <= L.t && E.m <= L.m);
+}
 
 int ng_pos(const std::vector<int>& set, int atom) {
   for (std::size_t i = 0; i < set.size(); ++i)
@@ -122,29 +145,33 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   };
 
   std::vector<Label> all;
-  std::vector<std::vector<int>> bucket(n);
+  std::vector<std::vector<Key>> bucket(n);
   std::vector<int> layer, next;
+  const bool capped = cap.has_value();
   auto offer = [&](Label L) -> bool {
-    if (L.real > limit) return true;  // over the cap: no route through it is allowed
-    // Pruned: no completion of it gets below the threshold.
-    if (L.cost + h.at(K - L.visits, L.node) >= threshold()) {
+    if (L.clock.cost > limit) return true;  // over the cap: no route through it is allowed
+    // Pruned: no completion of it gets below the threshold (its cost is at
+    // least its end, which grows by at least the walk's legs and durations).
+    if (L.dual + w * L.clock.t + h.at(K - L.visits, L.node) >= threshold()) {
       best = std::min(best, L.cost);
       return true;
     }
     auto& b = bucket[L.node];
-    for (int e : b) {
-      const Label& E = all[e];
-      if (E.alive && E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0 && (!cap || E.real <= L.real))
-        return true;
-    }
     const int idx = static_cast<int>(all.size());
-    for (int e : b) {
-      Label& E = all[e];
-      if (E.alive && E.visits >= L.visits && E.cost >= L.cost && (L.mem & ~E.mem) == 0 && (!cap || E.real >= L.real))
-        E.alive = false;
+    const Key k = key_of(L, idx);
+    for (const Key& e : b)
+      if (dominates(e, k, w, g.waits, capped)) return true;
+    // The labels L dominates leave the bucket and die.
+    std::size_t keep_n = 0;
+    for (std::size_t q = 0; q < b.size(); ++q) {
+      if (dominates(k, b[q], w, g.waits, capped))
+        all[b[q].idx].alive = false;
+      else
+        b[keep_n++] = b[q];
     }
+    b.resize(keep_n);
     all.push_back(L);
-    b.push_back(idx);
+    b.push_back(k);
     next.push_back(idx);
     note(L.cost, idx);
     if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
@@ -154,8 +181,10 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     return static_cast<long long>(all.size()) <= o.max_labels;
   };
   bool ok = true;
-  for (int j = 0; j < n && ok; ++j)
-    ok = offer({j, 1, 1U, sv[j], g.ready + g.start_leg[j] + g.nodes[j].dur, -1, true});
+  auto label = [&](int j, int visits, std::uint32_t mem, double dual, Clock c, int parent) {
+    return Label{j, visits, mem, w * c.cost + dual, dual, c, parent, true};
+  };
+  for (int j = 0; j < n && ok; ++j) ok = offer(label(j, 1, 1U, -d.pi[g.nodes[j].atom], first_step(g, j), -1));
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -178,8 +207,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
             const int p = ng_pos(nb, na[i]);
             if (p > 0) mem |= 1U << p;
           }
-        ok = offer({k, from.visits + 1, mem, from.cost + w * g.arc(from.node, k) + nv[k],
-                    from.real + g.arc(from.node, k) + g.nodes[k].dur, li, true});
+        ok = offer(label(k, from.visits + 1, mem, from.dual - d.pi[b], next_step(g, from.clock, from.node, k), li));
       }
     }
   }

@@ -1,8 +1,9 @@
 // A lower bound on the optimum from the LP relaxation of a set-partitioning
 // model over vehicle routes, solved by column generation (docs/algorithms.md,
 // "Column-generation bound"). Cross-vehicle timing (`.` between vehicles,
-// `S`, windows, `~`) is relaxed: the bound holds for both meanings of `.`
-// and at the vehicles' nominal speeds.
+// `S`, windows, `~`) is relaxed except for static heads (earliest starts)
+// and, for minmax, tails in the route costs: the bound holds for both
+// meanings of `.` and at the vehicles' nominal speeds.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,9 @@ struct RouteBoundOptions {
   std::optional<schedule::Assignment> initial;
   // A known plan cost (upper bound on the optimum): caps the minmax Z.
   std::optional<double> upper_bound;
+  // Heads (release times from the term's order) and, for minmax, tails in
+  // the route costs (docs/algorithms.md); false: the plain relaxation.
+  bool heads = true;
   // ng-neighbourhood size (the atom itself included).
   int ng_size = 8;
   // Deterministic budgets: master iterations, and labels per pricing of one
@@ -63,6 +67,9 @@ struct RouteBoundResult {
   std::optional<double> cap_bound;       // minmax: the largest cap proven infeasible, when above them
   std::string cap_status;                // the bisection: done, or why it stopped (empty: not run)
   long long cap_rounds = 0;              // rounds at caps
+  bool heads = false;                    // a second phase ran with heads and tails (they change some route)
+  double plain_bound = 0;                // then: the best bound of the first phase (without them)
+  std::string heads_status;              // then: how it ended (when not converged, status is the first phase's)
 };
 
 // The bound for p. Polls `stop` (flag and clock) between rounds and inside
@@ -71,8 +78,8 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
                              const schedule::Termination& stop = schedule::Termination());
 
 // The stats a planner writes for a run (cg_bound, null when !valid;
-// cg_status, cg_iterations, cg_columns, cg_cap_rounds, cg_cap_bound and
-// cg_seconds), and their declarations for PlannerSpecs::stats: one list
+// cg_status, cg_iterations, cg_columns, cg_cap_rounds, cg_cap_bound,
+// cg_heads, cg_plain_bound and cg_seconds), and their declarations for PlannerSpecs::stats: one list
 // for `exact` and `bnb --cg-bound`.
 void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stats);
 std::vector<schedule::StatSpec> stat_specs();
