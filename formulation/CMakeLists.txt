@@ -9,7 +9,8 @@ spaplan_add_library(formulation
   src/refine.cpp
   src/refine_plan.cpp
   src/cg_stage.cpp
+  src/lns_stage.cpp
   src/planners.cpp
 )
 # The tree search supplies the incumbents.
-target_link_libraries(spaplan_formulation PUBLIC spaplan::schedule PRIVATE spaplan::bnb spaplan::colgen spaplan::solvers fmt::fmt)
+target_link_libraries(spaplan_formulation PUBLIC spaplan::schedule PRIVATE spaplan::bnb spaplan::colgen spaplan::lns spaplan::solvers fmt::fmt)

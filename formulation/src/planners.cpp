@@ -12,6 +12,7 @@
 #include "spaplan/bnb/tree_search.hpp"
 
 #include "cg_stage.hpp"
+#include "lns_stage.hpp"
 
 namespace spaplan::formulation {
 
@@ -264,6 +265,11 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (!external_stop(inc.status) && o.values.get_bool("cg").value_or(true))
     cg = cg_stage(p, inc.best, inc.best ? std::optional<double>(inc.timing->cost) : std::nullopt, work, stats);
   auto meets = [](double bound, double cost) { return bound >= cost - 1e-9 * std::max(1.0, std::abs(cost)); };
+  // Stage 3: the incumbent improved by lns (a share of the time left, or a
+  // fixed number of rounds), unless a bound already meets it.
+  if (inc.best && !external_stop(inc.status) && !(cg && meets(*cg, inc.timing->cost)) &&
+      o.values.get_bool("lns_stage").value_or(true))
+    lns_stage(p, inc.best, inc.timing, cg ? std::max(*cg, inc.lower_bound) : inc.lower_bound, work, stats);
   if (inc.best && cg && meets(*cg, inc.timing->cost)) {
     Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
     plan.method = name();
@@ -298,7 +304,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (cg) lb = std::max(lb, inc.best ? std::min(*cg, inc.timing->cost) : *cg);
   std::string message;
 
-  // Stage 3: the MILP, warm-started with the incumbent. With a time limit it
+  // Stage 4: the MILP, warm-started with the incumbent. With a time limit it
   // gets kMilpShare of what is left, without one kMilpNodes nodes, so that
   // the completed tree search always gets its turn.
   MilpSettings ms = milp_settings(o, work);
@@ -331,7 +337,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     return finish(p, o, stop, std::move(plan), Status::Optimal, mo.lower_bound, "milp", message);
   }
 
-  // Stage 4: the MILP stopped without a proof; the tree search runs to
+  // Stage 5: the MILP stopped without a proof; the tree search runs to
   // completion (or the limit), pruning with the best cost so far and
   // stopping as soon as its plan meets the column-generation bound.
   ExactSoFar f{std::move(best), std::move(best_timing), lb, std::move(message),
@@ -422,8 +428,8 @@ schedule::PlannerSpecs ExactPlanner::specs() const {
   schedule::PlannerSpecs s;
   s.name = "exact";
   s.summary =
-      "staged: the tree search within a node budget, the column-generation bound, the MILP, the tree search again with "
-      "the best cost";
+      "staged: the tree search within a node budget, the column-generation bound, lns on its plan, the MILP, the tree "
+      "search again with the best cost";
   s.exact_completion = s.exact_assignment = true;
   s.proves_infeasible = true;
   s.proves_bounds = true;
@@ -440,10 +446,17 @@ schedule::PlannerSpecs ExactPlanner::specs() const {
   cg.type = schedule::OptionType::Bool;
   cg.default_text = "true";
   cg.help = "run the column-generation bound stage (docs/algorithms.md, \"Column-generation bound\")";
-  s.options = {budget, cg};
+  schedule::OptionSpec improve;
+  improve.name = "lns_stage";
+  improve.flag = "--lns-stage";
+  improve.type = schedule::OptionType::Bool;
+  improve.default_text = "true";
+  improve.help = "improve the first tree search's plan by lns before the MILP (docs/algorithms.md, \"exact\")";
+  s.options = {budget, cg, improve};
   for (auto& r : refine_option_specs()) s.options.push_back(std::move(r));
   s.stats = milp_stat_specs();
   for (auto& c : cg_stat_specs()) s.stats.push_back(std::move(c));
+  for (auto& c : lns_stat_specs()) s.stats.push_back(std::move(c));
   s.stats.push_back({"stages", schedule::StatKind::List, "the stages run, in order"});
   s.stats.push_back({"bnb2_status", schedule::StatKind::Text, "status of the second tree search"});
   s.stats.push_back({"bnb2_nodes", schedule::StatKind::Count, "nodes of the second tree search"});

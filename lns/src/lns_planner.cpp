@@ -92,7 +92,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
   s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
-                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit)"});
+                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit, or until 10 restarts in a row bring no new best plan and the last one is older than nine tenths of the run)"});
   s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
   s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",

@@ -245,16 +245,24 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   std::vector<double> rank;
   bool rank_fresh = false;
   long long last_best = 0;  // the round of the last new best plan
+  int futile = 0;           // restarts in a row that have found no new best plan
   auto meets_bound = [&](double cost) { return o.lower_bound && *o.lower_bound >= cost - same(cost); };
+  // Restarts have stopped paying: enough in a row found nothing and, under a
+  // time limit, the last new best plan is older than nine tenths of the run.
+  auto settled = [&] {
+    if (futile < o.max_futile_restarts) return false;
+    return !timed_run || stop.elapsed() >= 10 * res.stats.seconds_to_best;
+  };
   for (long long it = 0; it < o.iterations && !res.met_bound; ++it) {
     if (meets_bound(best.cost)) {
       res.met_bound = true;
       break;
     }
     if (o.stagnation > 0 && it - last_best >= o.stagnation) {
-      if (!o.restart) break;
+      if (!o.restart || settled()) break;
       // Stagnated with time left: again from the best plan, kicked, with
       // the threshold as wide as after a new best.
+      ++futile;
       cur = kicked(ctx, best, placed_in(best));
       placed = placed_in(cur);
       rank_fresh = false;
@@ -262,6 +270,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       ++res.stats.restarts;
       if (cur.cost < best.cost - same(best.cost)) {
         best = cur;
+        futile = 0;
         ++res.stats.improved;
         res.stats.seconds_to_best = stop.elapsed();
         res.stats.trajectory.push_back({res.stats.seconds_to_best, it, cur.cost});
@@ -304,6 +313,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         res.stats.seconds_to_best = stop.elapsed();
         res.stats.trajectory.push_back({res.stats.seconds_to_best, it + 1, cand.cost});
         last_best = it;
+        futile = 0;
       } else if (cand.cost < cur.cost - same(cur.cost)) {
         score = kScoreBetter;
       } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {

@@ -9,6 +9,7 @@
 #include "spaplan/testing/instances.hpp"
 #include "spaplan/testing/random_specs.hpp"
 #include "spaplan/testing/scenarios.hpp"
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/formulation/milp.hpp"
 #include "spaplan/formulation/planners.hpp"
@@ -130,14 +131,44 @@ TEST_CASE("exact: a MILP stopped without a proof hands over to the completed tre
   const std::string by = r.plan->stats["proved_by"];
   const auto& stages = r.plan->stats["stages"];
   INFO(stages.dump());
-  CHECK(stages.front() == "bnb");
-  CHECK(stages.size() >= 2);
+  // The first tree search, lns on its plan, the MILP; the second tree
+  // search only when the MILP did not prove it.
+  CHECK(stages.size() >= 3);
+  CHECK(stages[0] == "bnb");
+  CHECK(stages[1] == "lns");
+  CHECK(stages[2] == "milp");
   if (by == "bnb") {
-    CHECK(stages.size() == 3);
+    CHECK(stages.size() == 4);
+    CHECK(stages[3] == "bnb");
   } else {
     CHECK(by == "milp");
+    CHECK(stages.size() == 3);
   }
   CHECK(schedule::verify(in.problem, *r.plan).empty());
+}
+
+TEST_CASE("exact: the lns stage hands on a plan no costlier than the first tree search's") {
+  // Past the proof frontier (the tree search stops after its node budget)
+  // under both meanings of `.`: lns runs on the stage-1 plan, and nothing
+  // after it returns a costlier plan or claims more than is proven.
+  for (auto dot : {mission::DotSemantics::Completion, mission::DotSemantics::Assignment}) {
+    auto in = testing::instance_from_scenario(bench::generate({"mixed", 8, 60, 5}), mission::CostKind::Minmax, dot);
+    ExactPlanner planner;
+    // The column-generation stage off: no bound meets the incumbent, so lns runs.
+    auto r = planner.solve(in.problem, with({{"node_budget", "2000"}, {"cg", "false"}}),
+                           schedule::Termination::time_limit(4));
+    INFO(mission::to_string(dot));
+    REQUIRE(r.plan);
+    CHECK(schedule::verify(in.problem, *r.plan).empty());
+    const auto& st = r.plan->stats;
+    INFO(st.dump());
+    REQUIRE(st.contains("lns_cost"));
+    CHECK(st["stages"][0] == "bnb");
+    CHECK(st["stages"][1] == "lns");
+    CHECK(st["lns_cost"].get<double>() <= st["bnb_cost"].get<double>());
+    CHECK(r.plan->cost <= st["lns_cost"].get<double>() + 1e-9);
+    CHECK(r.plan->lower_bound <= r.plan->cost);
+  }
 }
 
 TEST_CASE("exact under assignment semantics relies on the tree search") {

@@ -252,9 +252,19 @@ TEST_CASE("lns: a stagnation restarts from the best plan when asked, determinist
     const lns::LnsResult stops = improved(in.problem, o, schedule::Termination());
     CHECK(stops.stats.restarts == 0);
     o.restart = true;
+    // As many futile restarts as it takes: the rounds go on to the budget.
+    o.max_futile_restarts = 1000;
     const lns::LnsResult a = improved(in.problem, o, schedule::Termination());
     const lns::LnsResult b = improved(in.problem, o, schedule::Termination());
+    // Two restarts in a row without a new best end it: before the budget
+    // unless every stagnation brought a new best.
+    o.max_futile_restarts = 2;
+    const lns::LnsResult settled = improved(in.problem, o, schedule::Termination());
     if (a.met_bound) continue;  // optimal: nothing left to restart for
+    CHECK(settled.stats.iterations <= a.stats.iterations);
+    if (settled.stats.iterations < 3000) CHECK(settled.stats.restarts >= 2);
+    CHECK(settled.cost <= stops.cost + 1e-9);
+    CHECK(settled.cost >= a.cost - 1e-9);  // the same rounds, up to its end
     CHECK(stops.stats.iterations < 3000);
     CHECK(a.stats.iterations == 3000);
     CHECK(a.stats.restarts >= 1);

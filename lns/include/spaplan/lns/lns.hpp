@@ -26,6 +26,11 @@ struct LnsOptions {
   // random removal and a noised greedy repair, and go on until `iterations`
   // or `stop` (LnsPlanner: under a time limit).
   bool restart = false;
+  // And end after this many restarts in a row that found no new best plan
+  // and, under a time limit, once the last new best plan is older than nine
+  // tenths of the run: the search has settled (a small instance would
+  // otherwise spin until the limit, while a large one still improves late).
+  int max_futile_restarts = 10;
   // A proven lower bound on the optimum: the rounds end when a plan meets it.
   std::optional<double> lower_bound;
   // Freed sets of at most this many objectives may be repaired exactly (the
