@@ -27,6 +27,8 @@ using schedule::Status;
 // 0.06 s on 100 tasks, and the stages before it may end up to 0.1 s late
 // (Cbc's last cut pass), so 10% of a 2 s limit was not always enough.
 constexpr double kRefineShare = 0.2;
+// The first tree search's share of the time limit.
+constexpr double kFirstSearchShare = 0.5;
 
 double gap_of(double cost, double lb) { return cost > 0 ? std::max(0.0, (cost - lb) / cost) : 0.0; }
 
@@ -240,10 +242,16 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (auto left = stop.time_left(); left && refining)
     work = stop | schedule::Termination::time_limit(stop.elapsed() + *left * (1 - kRefineShare));
 
-  // Stage 1: the tree search within its node budget (a share of the time
-  // would starve it on large instances, whose set-up alone takes seconds).
-  const schedule::Termination budget = work | schedule::Termination::node_limit(std::max(0LL, nodes));
+  // Stage 1: the tree search within its node budget and, under a time
+  // limit, half of it: its first plan (the greedy dive's) comes before its
+  // costlier set-up, and on large instances the budget's nodes would
+  // otherwise take the whole limit from the stages after it.
+  schedule::Termination budget = work | schedule::Termination::node_limit(std::max(0LL, nodes));
+  if (auto left = work.time_left())
+    budget = budget | schedule::Termination::time_limit(work.elapsed() + *left * kFirstSearchShare);
   Incumbent inc = tree_incumbent(p, false, budget);
+  // Its share of the time ran out, not the limit: like its node budget.
+  if (inc.status == Status::TimeLimit && !work.should_stop(-1)) inc.status = Status::NodeLimit;
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
   if (inc.status == Status::Infeasible && !inc.best) {
