@@ -254,6 +254,14 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (inc.status == Status::TimeLimit && !work.should_stop(-1)) inc.status = Status::NodeLimit;
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
+  // The answer with plan (a, t), as the stages' stats so far describe it.
+  auto answer = [&](const schedule::Assignment& a, const schedule::Timing& t, Status st, double lb,
+                    const char* by, const std::string& note) {
+    Plan plan = schedule::make_plan(p, a, t);
+    plan.method = name();
+    plan.stats = stats;
+    return finish(p, o, stop, std::move(plan), st, lb, by, note);
+  };
   if (inc.status == Status::Infeasible && !inc.best) {
     SolveResult r;
     r.status = Status::Infeasible;
@@ -261,10 +269,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     return r;
   }
   if (inc.best && inc.status == Status::Optimal) {
-    Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
-    plan.method = name();
-    plan.stats = stats;
-    return finish(p, o, stop, std::move(plan), Status::Optimal, inc.timing->cost, "bnb", "");
+    return answer(*inc.best, *inc.timing, Status::Optimal, inc.timing->cost, "bnb", "");
   }
   // Stage 2: the column-generation bound, seeded with the incumbent's routes
   // (a share of the time left; without a time limit, its own deterministic
@@ -279,10 +284,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
       o.values.get_bool("lns_stage").value_or(true))
     lns_stage(p, inc.best, inc.timing, cg ? std::max(*cg, inc.lower_bound) : inc.lower_bound, work, stats);
   if (inc.best && cg && meets(*cg, inc.timing->cost)) {
-    Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
-    plan.method = name();
-    plan.stats = stats;
-    return finish(p, o, stop, std::move(plan), Status::Optimal, inc.timing->cost, "cg", "");
+    return answer(*inc.best, *inc.timing, Status::Optimal, inc.timing->cost, "cg", "");
   }
   if (external_stop(inc.status) || !completion) {
     if (!inc.best) {
@@ -295,14 +297,11 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
       r.message = "exact: stopped before the tree search found a plan";
       return r;
     }
-    Plan plan = schedule::make_plan(p, *inc.best, *inc.timing);
-    plan.method = name();
-    plan.stats = stats;
     const Status st = external_stop(inc.status) ? inc.status : Status::NodeLimit;
-    std::string note = completion ? "" : "exact: the MILP does not apply under assignment semantics; the tree "
-                                         "search's incumbent is returned";
+    std::string note = completion ? "" : "exact: the MILP does not apply under assignment semantics; the best plan "
+                                         "of the tree search and lns is returned";
     const double lb0 = cg ? std::max(inc.lower_bound, std::min(*cg, inc.timing->cost)) : inc.lower_bound;
-    return finish(p, o, stop, std::move(plan), st, lb0, "none", note);
+    return answer(*inc.best, *inc.timing, st, lb0, "none", note);
   }
 
   // The best plan so far and the best proven bound.
@@ -339,10 +338,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (!mo.failed() && mo.status != Status::Infeasible) lb = std::max(lb, mo.lower_bound);
   if (mo.failed() && !mo.message.empty()) message = mo.message;
   if (mo.status == Status::Optimal && mo.assignment) {
-    Plan plan = schedule::make_plan(p, *mo.assignment, *mo.timing);
-    plan.method = name();
-    plan.stats = stats;
-    return finish(p, o, stop, std::move(plan), Status::Optimal, mo.lower_bound, "milp", message);
+    return answer(*mo.assignment, *mo.timing, Status::Optimal, mo.lower_bound, "milp", message);
   }
 
   // Stage 5: the MILP stopped without a proof; the tree search runs to
@@ -376,10 +372,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     f.status = Status::Optimal;
     f.proved_by = "bounds";
   }
-  Plan plan = schedule::make_plan(p, *f.best, *f.best_timing);
-  plan.method = name();
-  plan.stats = stats;
-  return finish(p, o, stop, std::move(plan), f.status, f.lb, f.proved_by, f.message);
+  return answer(*f.best, *f.best_timing, f.status, f.lb, f.proved_by, f.message);
 }
 
 namespace {
