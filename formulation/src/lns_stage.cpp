@@ -20,6 +20,7 @@ void lns_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& 
     stop = work | schedule::Termination::time_limit(work.elapsed() + *left * kLnsShare);
     o.stagnation = std::max<long long>(5000, 100LL * p.atom_count());
     o.restart = true;
+    o.max_futile_restarts = lns::futile_restarts(p);
   } else {
     o.iterations = kLnsRounds;
     o.stagnation = 0;

@@ -250,8 +250,14 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (auto left = work.time_left())
     budget = budget | schedule::Termination::time_limit(work.elapsed() + *left * kFirstSearchShare);
   Incumbent inc = tree_incumbent(p, false, budget);
-  // Its share of the time ran out, not the limit: like its node budget.
-  if (inc.status == Status::TimeLimit && !work.should_stop(-1)) inc.status = Status::NodeLimit;
+  if (inc.status == Status::TimeLimit && !work.should_stop(-1)) {
+    // Its share of the time ran out, not the limit: like its node budget;
+    // with no plan yet, the first plan within the whole limit.
+    if (inc.best)
+      inc.status = Status::NodeLimit;
+    else
+      inc = tree_incumbent(p, true, work);
+  }
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
   // The answer with plan (a, t), as the stages' stats so far describe it.

@@ -11,6 +11,8 @@ namespace {
 constexpr long long kStagnation = 5000;
 }  // namespace
 
+int futile_restarts(const schedule::Problem& p) { return std::clamp(p.atom_count() / 3, 2, 10); }
+
 double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction) {
   if (t.empty()) return 0;
   const double final_cost = t.back().cost;
@@ -47,6 +49,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   } else {
     lo.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
     lo.restart = stop.time_left().has_value();
+    lo.max_futile_restarts = futile_restarts(p);
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
   if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;
@@ -92,7 +95,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
   s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
-                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit, or until 10 restarts in a row bring no new best plan and the last one is older than nine tenths of the run)"});
+                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit, or until 10 restarts in a row (fewer below 30 atoms: one per 3, at least 2) bring no new best plan and the last one is older than nine tenths of the run)"});
   s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
   s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",

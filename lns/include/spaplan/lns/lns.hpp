@@ -75,6 +75,12 @@ struct LnsResult {
   bool met_bound = false;  // `best` costs no more than LnsOptions::lower_bound: optimal
 };
 
+// The futile restarts after which a run under a time limit may end
+// (LnsOptions::max_futile_restarts): one per 3 atoms, from 2 to 10. A small
+// instance settles sooner; each restart costs a whole stagnation window of
+// at least 5000 rounds.
+int futile_restarts(const schedule::Problem& p);
+
 // When the trajectory first came within `fraction` of its last cost (0 when empty).
 double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction);
 
