@@ -447,19 +447,21 @@ schedule::PlannerSpecs ExactPlanner::specs() const {
   budget.min = 0;
   budget.default_text = std::to_string(kNodeBudget);
   budget.help = "nodes of the first tree-search stage (deterministic, so the same input takes the same path)";
-  schedule::OptionSpec cg;
-  cg.name = "cg";
-  cg.flag = "--cg";
-  cg.type = schedule::OptionType::Bool;
-  cg.default_text = "true";
-  cg.help = "run the column-generation bound stage (docs/algorithms.md, \"Column-generation bound\")";
-  schedule::OptionSpec improve;
-  improve.name = "lns_stage";
-  improve.flag = "--lns-stage";
-  improve.type = schedule::OptionType::Bool;
-  improve.default_text = "true";
-  improve.help = "improve the first tree search's plan by lns before the MILP (docs/algorithms.md, \"exact\")";
-  s.options = {budget, cg, improve};
+  // A stage that is on unless turned off.
+  auto stage_switch = [](const char* name, const char* flag, const char* help) {
+    schedule::OptionSpec on;
+    on.name = name;
+    on.flag = flag;
+    on.type = schedule::OptionType::Bool;
+    on.default_text = "true";
+    on.help = help;
+    return on;
+  };
+  s.options = {budget,
+               stage_switch("cg", "--cg", "run the column-generation bound stage (docs/algorithms.md, "
+                                          "\"Column-generation bound\")"),
+               stage_switch("lns_stage", "--lns-stage",
+                            "improve the first tree search's plan by lns before the MILP (docs/algorithms.md, \"exact\")")};
   for (auto& r : refine_option_specs()) s.options.push_back(std::move(r));
   s.stats = milp_stat_specs();
   for (auto& c : cg_stat_specs()) s.stats.push_back(std::move(c));
