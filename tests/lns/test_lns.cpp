@@ -292,8 +292,11 @@ TEST_CASE("lns: the planner restarts under a time limit only") {
       in.problem, {}, schedule::Termination::time_limit(3600) | schedule::Termination::node_limit(3 * rounds + 10000));
   REQUIRE(timed.plan);
   if (timed.status != Status::Optimal) {
-    CHECK(timed.status == Status::NodeLimit);
-    CHECK(timed.plan->stats["restarts"].get<long long>() >= 1);
+    // The node limit, or earlier the settle rule: after futile_restarts(p)
+    // restarts in a row without a new best plan.
+    CHECK((timed.status == Status::NodeLimit || timed.status == Status::Feasible));
+    CHECK(timed.plan->stats["restarts"].get<long long>() >=
+          (timed.status == Status::Feasible ? lns::futile_restarts(in.problem) : 1));
     CHECK(timed.plan->stats["iterations"].get<long long>() > rounds);
   }
   CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
