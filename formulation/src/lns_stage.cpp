@@ -18,9 +18,7 @@ void lns_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& 
     // As `--method lns` under a time limit: a stagnation restarts, so the
     // share is used.
     stop = work | schedule::Termination::time_limit(work.elapsed() + *left * kLnsShare);
-    o.stagnation = std::max<long long>(5000, 100LL * p.atom_count());
-    o.restart = true;
-    o.max_futile_restarts = lns::futile_restarts(p);
+    lns::set_anytime_rule(p, true, o);
   } else {
     o.iterations = kLnsRounds;
     o.stagnation = 0;

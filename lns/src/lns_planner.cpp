@@ -13,6 +13,12 @@ constexpr long long kStagnation = 5000;
 
 int futile_restarts(const schedule::Problem& p) { return std::clamp(p.atom_count() / 3, 2, 10); }
 
+void set_anytime_rule(const schedule::Problem& p, bool timed, LnsOptions& o) {
+  o.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
+  o.restart = timed;
+  o.max_futile_restarts = futile_restarts(p);
+}
+
 double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction) {
   if (t.empty()) return 0;
   const double final_cost = t.back().cost;
@@ -47,9 +53,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
     lo.iterations = *n;
     lo.stagnation = 0;
   } else {
-    lo.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
-    lo.restart = stop.time_left().has_value();
-    lo.max_futile_restarts = futile_restarts(p);
+    set_anytime_rule(p, stop.time_left().has_value(), lo);
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
   if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;

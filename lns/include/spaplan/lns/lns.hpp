@@ -81,6 +81,12 @@ struct LnsResult {
 // at least 5000 rounds.
 int futile_restarts(const schedule::Problem& p);
 
+// The rounds' end without a round budget (`--method lns` and exact's lns
+// stage): a stagnation of 5000 rounds, or 100 per atom, without a new best
+// plan; under a time limit (`timed`) a restart there instead, until the
+// restarts settle (futile_restarts).
+void set_anytime_rule(const schedule::Problem& p, bool timed, LnsOptions& o);
+
 // When the trajectory first came within `fraction` of its last cost (0 when empty).
 double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction);
 
