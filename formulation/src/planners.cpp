@@ -224,7 +224,28 @@ std::optional<std::string> final_tree_search(const schedule::Problem& p, const s
   return std::nullopt;
 }
 
+// Stage 1 of exact: the tree search within its node budget and, under a
+// time limit, half of it: its first plan (the greedy dive's) comes before
+// its costlier set-up, and on large instances the budget's nodes would
+// otherwise take the whole limit from the stages after it.
+Incumbent first_search(const schedule::Problem& p, const schedule::Termination& work, long long nodes) {
+  schedule::Termination budget = work | schedule::Termination::node_limit(std::max(0LL, nodes));
+  if (auto left = work.time_left())
+    budget = budget | schedule::Termination::time_limit(work.elapsed() + *left * kFirstSearchShare);
+  Incumbent inc = tree_incumbent(p, false, budget);
+  if (inc.status == Status::TimeLimit && !work.should_stop(-1)) {
+    // Its share of the time ran out, not the limit: like its node budget;
+    // with no plan yet, the first plan within the whole limit.
+    if (inc.best)
+      inc.status = Status::NodeLimit;
+    else
+      inc = tree_incumbent(p, true, work);
+  }
+  return inc;
+}
+
 }  // namespace
+
 
 SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                 const schedule::Termination& stop) {
@@ -242,22 +263,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (auto left = stop.time_left(); left && refining)
     work = stop | schedule::Termination::time_limit(stop.elapsed() + *left * (1 - kRefineShare));
 
-  // Stage 1: the tree search within its node budget and, under a time
-  // limit, half of it: its first plan (the greedy dive's) comes before its
-  // costlier set-up, and on large instances the budget's nodes would
-  // otherwise take the whole limit from the stages after it.
-  schedule::Termination budget = work | schedule::Termination::node_limit(std::max(0LL, nodes));
-  if (auto left = work.time_left())
-    budget = budget | schedule::Termination::time_limit(work.elapsed() + *left * kFirstSearchShare);
-  Incumbent inc = tree_incumbent(p, false, budget);
-  if (inc.status == Status::TimeLimit && !work.should_stop(-1)) {
-    // Its share of the time ran out, not the limit: like its node budget;
-    // with no plan yet, the first plan within the whole limit.
-    if (inc.best)
-      inc.status = Status::NodeLimit;
-    else
-      inc = tree_incumbent(p, true, work);
-  }
+  Incumbent inc = first_search(p, work, nodes);
   nlohmann::json stats = inc.stats;
   stats["stages"] = nlohmann::json::array({"bnb"});
   // The answer with plan (a, t), as the stages' stats so far describe it.
