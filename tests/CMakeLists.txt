@@ -13,9 +13,14 @@ option(SPAPLAN_TEST_FAST_FLAGS "Compile test programs at -O1 -g1 (sanitizers: -O
 
 add_subdirectory(support)
 
-# spaplan_add_test(NAME sources... LIBS libs...)
+# spaplan_add_test(NAME SOURCES sources... LIBS libs... [COST n])
+# COST: for the programs whose tests are the longest under the sanitizers.
+# A fresh build has no timings for ctest to schedule by, so it would start
+# them in test order and run the last long one alone on one core; with a
+# COST they start first (below the AMASE flights' 800-1000 and
+# package.consumer's 500, which are longer still).
 function(spaplan_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE spaplan_test_support spaplan_warnings ${T_LIBS})
   if(SPAPLAN_TEST_FAST_FLAGS AND SPAPLAN_SANITIZE)
@@ -26,7 +31,11 @@ function(spaplan_add_test name)
   elseif(SPAPLAN_TEST_FAST_FLAGS)
     target_compile_options(${name} PRIVATE "$<$<CONFIG:RelWithDebInfo>:-O1;-g1>")
   endif()
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "SPAPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(props ENVIRONMENT "SPAPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(DEFINED T_COST)
+    list(APPEND props COST ${T_COST})
+  endif()
+  catch_discover_tests(${name} PROPERTIES ${props})
 endfunction()
 
 # spaplan_check_cli(NAME [PREFIX p] WORKDIR dir EXIT code ARGS ... [ERR first-line] [ERR_REGEX re]

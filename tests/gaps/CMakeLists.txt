@@ -1,4 +1,4 @@
-spaplan_add_test(test_gaps SOURCES test_gaps.cpp LIBS spaplan::pipeline spaplan::bench fmt::fmt)
+spaplan_add_test(test_gaps SOURCES test_gaps.cpp LIBS spaplan::pipeline spaplan::bench fmt::fmt COST 300)
 spaplan_add_test(test_claims SOURCES test_claims.cpp LIBS spaplan::pipeline fmt::fmt)
 
 # The long soak of the claims test (docs/reliability.md): not in the normal
