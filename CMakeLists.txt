@@ -8,11 +8,22 @@ option(SPAPLAN_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(SPAPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPAPLAN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SPAPLAN_CCACHE "Compile through ccache when it is installed" ON)
+option(SPAPLAN_UNITY_BUILD "Compile each target's sources in batches of 8 (a unity build; CMAKE_UNITY_BUILD wins when set)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A unity build compiles a third of the translation units, each a batch of
+# a target's sources: a cold build (CI's) takes about a third less CPU
+# (docs/reliability.md, "CI time"). An edit recompiles its whole batch, so
+# a developer may prefer -DSPAPLAN_UNITY_BUILD=OFF. A batch can hide a
+# missing #include (an earlier file of the batch had it): CI's fuzz build
+# compiles the input readers' libraries (spec, mission, schedule, interop)
+# one file at a time, and a non-unity build shows the rest.
+if(SPAPLAN_UNITY_BUILD AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()

@@ -15,7 +15,7 @@ using schedule::ScheduledObjective;
 using schedule::VehiclePlan;
 using schedule::Waypoint;
 
-void bind_parts(py::module_& m) {
+void bind_plan_parts(py::module_& m) {
   py::class_<ScheduledObjective>(m, "ScheduleEntry", "One objective a vehicle flies: when it arrives, starts and ends")
       .def_readonly("task", &ScheduledObjective::task)
       .def_readonly("vehicle", &ScheduledObjective::vehicle)
@@ -79,7 +79,7 @@ py::object gap_of(double cost, const py::object& bound) {
 }  // namespace
 
 void bind_plan(py::module_& m) {
-  bind_parts(m);
+  bind_plan_parts(m);
   bind_plan_class(m);
   m.def(
       "verify",

@@ -37,7 +37,7 @@ Scenario from_dict(const py::handle& d, const std::string& source) {
   return scenario_from_json(from_python(d, source), source);
 }
 
-void bind_parts(py::module_& m) {
+void bind_scenario_parts(py::module_& m) {
   py::class_<mission::Vehicle>(m, "Vehicle", "A vehicle of a scenario (docs/formats.md)")
       .def_property_readonly("id", [](const mission::Vehicle& v) { return v.id; })
       .def_property_readonly("position", [](const mission::Vehicle& v) { return point(v.position); }, "(x, y) in m")
@@ -69,7 +69,7 @@ void bind_parts(py::module_& m) {
 }  // namespace
 
 void bind_scenario(py::module_& m) {
-  bind_parts(m);
+  bind_scenario_parts(m);
   py::class_<Scenario>(m, "Scenario", "A validated scenario: vehicles, tasks, the SPA spec, the objective")
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
       .def_property_readonly("vehicles", [](const Scenario& s) { return s.vehicles; }, "list of Vehicle (copies)")
