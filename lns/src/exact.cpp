@@ -33,7 +33,6 @@ class ExactSearch {
     if (out_.found) {
       s_.seq = best_seq_;
       s_.cost = best_cost_;
-      s_.tie = best_tie_;
       s_.start = best_start_;
     }
     return out_;
@@ -46,7 +45,7 @@ class ExactSearch {
   const TermIndex& ti_;
   Legs& legs_;
   const ExactBudget budget_;
-  double best_cost_, best_tie_ = 0;
+  double best_cost_;
   std::vector<std::vector<schedule::Step>> best_seq_;
   std::vector<double> best_start_;
   std::vector<double> route_;  // per vehicle: travel and task time of its sequence now
@@ -179,7 +178,6 @@ class ExactSearch {
     const bool better = std::isinf(best_cost_) ? true : t.cost < best_cost_ - 1e-9 * std::max(1.0, std::abs(best_cost_));
     if (!t.feasible || !better) return;
     best_cost_ = t.cost;
-    best_tie_ = tie_of(p_, t.completion);
     best_seq_ = s_.seq;
     best_start_ = t.start;
     out_.found = true;

@@ -1,7 +1,6 @@
 #include "parts.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "spaplan/schedule/structure.hpp"
 
@@ -38,21 +37,6 @@ std::uint64_t Rng::next() {
 int Rng::below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
 
 double Rng::unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
-// ------------------------------------------------------------------ ties
-
-double tie_of(const schedule::Problem& p, const std::vector<double>& completion) {
-  if (p.cost != mission::CostKind::Minmax) return 0;
-  double sum = 0;
-  for (double c : completion) sum += c;
-  return sum;
-}
-
-bool better(const Solution& a, const Solution& b) {
-  const auto same = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max({1.0, std::abs(x), std::abs(y)}); };
-  if (!same(a.cost, b.cost)) return a.cost < b.cost;
-  return !same(a.tie, b.tie) && a.tie < b.tie;
-}
 
 // ------------------------------------------------------------ TermIndex
 

@@ -91,20 +91,7 @@ struct Solution {
   std::vector<char> selected;
   std::vector<double> start;  // by atom, from its timing (NaN: not placed)
   double cost = 0;
-  // What breaks ties between plans of equal cost (tie_of).
-  double tie = 0;
 };
-
-// The tie-breaker: for minmax the sum of the vehicles' completions, so that
-// among plans with the same latest completion the search prefers shorter
-// routes elsewhere, which later rounds can turn into a shorter latest one
-// (minmax is flat for every change off the critical vehicle); 0 for the
-// cumulative cost, where every change moves the cost itself.
-double tie_of(const schedule::Problem& p, const std::vector<double>& completion);
-
-// Whether a is better than b: cheaper by more than rounding, or as cheap
-// with a smaller tie-breaker.
-bool better(const Solution& a, const Solution& b);
 
 // A global order of the placed objectives that every vehicle's sequence and
 // the term's order (`.`, `S`, `~`) agree with, as ranks by atom (NaN: not

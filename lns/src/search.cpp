@@ -103,7 +103,6 @@ Repaired timed(const schedule::Problem& p, detail::Solution& s) {
   const schedule::Timing t = schedule::earliest_timing(p, schedule::Assignment{s.seq});
   if (!t.feasible) return Repaired::Untimed;
   s.cost = t.cost;
-  s.tie = detail::tie_of(p, t.completion);
   s.start = t.start;
   return Repaired::Timed;
 }
@@ -231,7 +230,6 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   };
   int placed = placed_in(cur);
   cur.cost = t0.cost;
-  cur.tie = detail::tie_of(p, t0.completion);
   cur.start = t0.start;
   detail::Solution best = cur;
 
@@ -270,15 +268,12 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       rank_fresh = false;
       last_best = it;
       ++res.stats.restarts;
-      if (detail::better(cur, best)) {
-        const bool cheaper = cur.cost < best.cost - same(best.cost);
+      if (cur.cost < best.cost - same(best.cost)) {
         best = cur;
-        if (cheaper) {
-          futile = 0;
-          ++res.stats.improved;
-          res.stats.seconds_to_best = stop.elapsed();
-          res.stats.trajectory.push_back({res.stats.seconds_to_best, it, cur.cost});
-        }
+        futile = 0;
+        ++res.stats.improved;
+        res.stats.seconds_to_best = stop.elapsed();
+        res.stats.trajectory.push_back({res.stats.seconds_to_best, it, cur.cost});
       }
     }
     if (stop.should_stop(it)) {
@@ -311,21 +306,15 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         progress = std::max(progress, used / (used + stop.time_left().value_or(0) + 1e-9));
       }
       double score = 0;
-      if (detail::better(cand, best)) {
-        // A new best plan; one as cheap with a smaller tie-breaker is
-        // progress too (the stagnation count starts again), but neither a
-        // new best cost nor a reason to keep restarting.
-        const bool cheaper = cand.cost < best.cost - same(best.cost);
-        score = cheaper ? kScoreBest : kScoreBetter;
+      if (cand.cost < best.cost - same(best.cost)) {
+        score = kScoreBest;
         best = cand;
+        ++res.stats.improved;
+        res.stats.seconds_to_best = stop.elapsed();
+        res.stats.trajectory.push_back({res.stats.seconds_to_best, it + 1, cand.cost});
         last_best = it;
-        if (cheaper) {
-          ++res.stats.improved;
-          res.stats.seconds_to_best = stop.elapsed();
-          res.stats.trajectory.push_back({res.stats.seconds_to_best, it + 1, cand.cost});
-          futile = 0;
-        }
-      } else if (detail::better(cand, cur)) {
+        futile = 0;
+      } else if (cand.cost < cur.cost - same(cur.cost)) {
         score = kScoreBetter;
       } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {
         score = kScoreAccepted;
