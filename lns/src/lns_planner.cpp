@@ -11,11 +11,14 @@ namespace {
 constexpr long long kStagnation = 5000;
 }  // namespace
 
-int futile_restarts(const schedule::Problem& p) { return std::clamp(p.atom_count() / 3, 2, 10); }
+int futile_restarts(const schedule::Problem& p) {
+  const long long n = p.atom_count();
+  return static_cast<int>(std::clamp<long long>(n * n / 16, 2, 1000000));
+}
 
-void set_anytime_rule(const schedule::Problem& p, bool timed, LnsOptions& o) {
+void set_anytime_rule(const schedule::Problem& p, bool limited, LnsOptions& o) {
   o.stagnation = std::max<long long>(kStagnation, 100LL * p.atom_count());
-  o.restart = timed;
+  o.restart = limited;
   o.max_futile_restarts = futile_restarts(p);
 }
 
@@ -48,12 +51,13 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   // until they stagnate (kStagnation, or 100 per atom, in a row without a
   // new best plan) or a limit fires. Under a time limit a stagnation
   // restarts from the best plan instead (a kick), so that the time given is
-  // used; without one the run stays as deterministic as its rounds.
+  // used; under a node limit alike, so that a node budget runs what a time
+  // limit would, deterministically (scripts/lns-ab.sh compares variants so).
   if (auto n = o.values.get_int("lns_iterations")) {
     lo.iterations = *n;
     lo.stagnation = 0;
   } else {
-    set_anytime_rule(p, stop.time_left().has_value(), lo);
+    set_anytime_rule(p, stop.time_left().has_value() || stop.nodes_allowed().has_value(), lo);
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
   if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;
@@ -99,7 +103,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
   s.options.push_back({"seed", "--seed", schedule::OptionType::Int, {}, 0.0, 9.0e15, "1",
                        "lns: the seed of its random choices (the same seed and budget give the same plan)"});
   s.options.push_back({"lns_iterations", "--lns-iterations", schedule::OptionType::Int, {}, 1.0, 1.0e9, "none",
-                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit such a stagnation restarts from the best plan, kicked, until the limit, or until 10 restarts in a row (fewer below 30 atoms: one per 3, at least 2) bring no new best plan and the last one is older than nine tenths of the run)"});
+                       "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit or --node-limit such a stagnation restarts from the best plan, kicked, until the limit, or until atoms squared over 16 (at least 2) restarts in a row bring no new best plan and the last one is older than nine tenths of the rounds run)"});
   s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
   s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",

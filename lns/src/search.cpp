@@ -241,25 +241,28 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   if (o.exact_size <= 0) wt.w[kExactOp] = 0;
   if (o.exact_size <= 0 || ti.alts().empty()) wt.w[kExactAltOp] = 0;
   const bool timed_run = stop.time_left().has_value();
+  // A node limit (rounds) as a budget: the acceptance margin shrinks with
+  // the rounds of it used, as under a time limit with the time used.
+  const std::optional<long long> node_budget = stop.nodes_allowed();
   // The order insertions keep, from the current plan (recomputed when it changes).
   std::vector<double> rank;
   bool rank_fresh = false;
   long long last_best = 0;  // the round of the last new best plan
+  long long best_round = 0; // the round of the last new best cost
   int futile = 0;           // restarts in a row that have found no new best plan
   auto meets_bound = [&](double cost) { return o.lower_bound && *o.lower_bound >= cost - same(cost); };
-  // Restarts have stopped paying: enough in a row found nothing and, under a
-  // time limit, the last new best plan is older than nine tenths of the run.
-  auto settled = [&] {
-    if (futile < o.max_futile_restarts) return false;
-    return !timed_run || stop.elapsed() >= 10 * res.stats.seconds_to_best;
-  };
+  // Restarts have stopped paying: enough in a row found nothing and the
+  // last new best cost is older than nine tenths of the rounds run (counted
+  // in rounds, not seconds, so that a node budget settles as a time limit
+  // would, deterministically).
+  auto settled = [&](long long it) { return futile >= o.max_futile_restarts && it >= 10 * best_round; };
   for (long long it = 0; it < o.iterations && !res.met_bound; ++it) {
     if (meets_bound(best.cost)) {
       res.met_bound = true;
       break;
     }
     if (o.stagnation > 0 && it - last_best >= o.stagnation) {
-      if (!o.restart || settled()) break;
+      if (!o.restart || settled(it)) break;
       // Stagnated with time left: again from the best plan, kicked, with
       // the threshold as wide as after a new best.
       ++futile;
@@ -271,6 +274,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       if (cur.cost < best.cost - same(best.cost)) {
         best = cur;
         futile = 0;
+        best_round = it;
         ++res.stats.improved;
         res.stats.seconds_to_best = stop.elapsed();
         res.stats.trajectory.push_back({res.stats.seconds_to_best, it, cur.cost});
@@ -301,6 +305,8 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       double progress = static_cast<double>(it) / static_cast<double>(o.iterations);
       if (o.stagnation > 0)
         progress = std::max(progress, static_cast<double>(it - last_best) / static_cast<double>(o.stagnation));
+      if (node_budget && *node_budget > 0)
+        progress = std::max(progress, static_cast<double>(it) / static_cast<double>(*node_budget));
       if (timed_run) {
         const double used = stop.elapsed();
         progress = std::max(progress, used / (used + stop.time_left().value_or(0) + 1e-9));
@@ -314,6 +320,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         res.stats.trajectory.push_back({res.stats.seconds_to_best, it + 1, cand.cost});
         last_best = it;
         futile = 0;
+        best_round = it + 1;
       } else if (cand.cost < cur.cost - same(cur.cost)) {
         score = kScoreBetter;
       } else if (cand.cost <= best.cost * (1 + kDeviation * (1 - std::min(1.0, progress))) + same(best.cost)) {

@@ -276,7 +276,7 @@ TEST_CASE("lns: a stagnation restarts from the best plan when asked, determinist
   }
 }
 
-TEST_CASE("lns: the planner restarts under a time limit only") {
+TEST_CASE("lns: the planner restarts under a time or node limit only") {
   auto in = generated("sync", 4, 24, 5, mission::CostKind::Minmax);
   lns::LnsPlanner planner;
   // No limit: the documented stagnation rule ends the run, no restart.
@@ -301,4 +301,53 @@ TEST_CASE("lns: the planner restarts under a time limit only") {
   }
   CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
   CHECK(schedule::verify(in.problem, *timed.plan).empty());
+}
+
+TEST_CASE("lns: a node limit restarts as a time limit does, deterministically") {
+  auto in = generated("mixed", 4, 24, 5, mission::CostKind::Minmax);
+  lns::LnsPlanner planner;
+  const auto plain = planner.solve(in.problem, {}, schedule::Termination());
+  REQUIRE(plain.plan);
+  const long long rounds = plain.plan->stats["iterations"].get<long long>();
+  const long long budget = 3 * rounds + 10000;
+  const auto a = planner.solve(in.problem, {}, schedule::Termination::node_limit(budget));
+  const auto b = planner.solve(in.problem, {}, schedule::Termination::node_limit(budget));
+  REQUIRE(a.plan);
+  REQUIRE(b.plan);
+  auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
+  for (const char* k : {"seconds_to_best", "trajectory_seconds", "seconds_to_1pct"}) {
+    ja["stats"].erase(k);
+    jb["stats"].erase(k);
+  }
+  CHECK(ja == jb);  // bit for bit, settle rule included
+  CHECK(a.plan->cost <= plain.plan->cost + 1e-9);
+  CHECK(schedule::verify(in.problem, *a.plan).empty());
+  if (a.status != Status::Optimal) {
+    // 24 atoms: far more futile restarts allowed than this budget holds,
+    // so the rounds run to the node limit, through restarts.
+    CHECK(lns::futile_restarts(in.problem) * 5000LL > budget);
+    CHECK(a.status == Status::NodeLimit);
+    CHECK(a.plan->stats["restarts"].get<long long>() >= 1);
+    CHECK(a.plan->stats["iterations"].get<long long>() == budget);
+  }
+}
+
+TEST_CASE("lns: tiny instances settle long before a large limit; larger ones allow more futile restarts") {
+  // The gap test's sizes (scenarios/generated: 2 and 3 vehicles, 4 and 5
+  // tasks): settled within a few stagnation windows, not at the limit.
+  for (const char* family : {"parallel", "chain", "sync", "mixed"}) {
+    auto in = generated(family, 2, 4, 1, mission::CostKind::Minmax);
+    INFO(family);
+    CHECK(lns::futile_restarts(in.problem) == 2);
+    lns::LnsPlanner planner;
+    const auto r = planner.solve(in.problem, {}, schedule::Termination::node_limit(100000000));
+    REQUIRE(r.plan);
+    CHECK(r.status != Status::NodeLimit);
+    CHECK(r.plan->stats["iterations"].get<long long>() < 100000);
+    CHECK(schedule::verify(in.problem, *r.plan).empty());
+  }
+  const auto small = generated("mixed", 4, 24, 5, mission::CostKind::Minmax);
+  const auto large = generated("mixed", 4, 60, 5, mission::CostKind::Minmax);
+  CHECK(lns::futile_restarts(small.problem) >= 20);
+  CHECK(lns::futile_restarts(large.problem) > lns::futile_restarts(small.problem));
 }

@@ -24,12 +24,12 @@ struct LnsOptions {
   long long stagnation = 2000;
   // Instead of ending there: restart from the best plan, kicked by a large
   // random removal and a noised greedy repair, and go on until `iterations`
-  // or `stop` (LnsPlanner: under a time limit).
+  // or `stop` (LnsPlanner: under a time limit or a node limit).
   bool restart = false;
-  // And end after this many restarts in a row that found no new best plan
-  // and, under a time limit, once the last new best plan is older than nine
-  // tenths of the run: the search has settled (a small instance would
-  // otherwise spin until the limit, while a large one still improves late).
+  // And end after this many restarts in a row that found no new best plan,
+  // once the last new best plan is older than nine tenths of the rounds
+  // run: the search has settled (a small instance would otherwise spin
+  // until the limit, while a large one still improves late).
   int max_futile_restarts = 10;
   // A proven lower bound on the optimum: the rounds end when a plan meets it.
   std::optional<double> lower_bound;
@@ -75,17 +75,19 @@ struct LnsResult {
   bool met_bound = false;  // `best` costs no more than LnsOptions::lower_bound: optimal
 };
 
-// The futile restarts after which a run under a time limit may end
-// (LnsOptions::max_futile_restarts): one per 3 atoms, from 2 to 10. A small
-// instance settles sooner; each restart costs a whole stagnation window of
-// at least 5000 rounds.
+// The futile restarts after which a run under a limit may end
+// (LnsOptions::max_futile_restarts): atoms squared over 16, at least 2 (6
+// atoms: 2; 12: 9; 24: 36; 60: 225). A tiny instance settles within a
+// fraction of a second; from about 20 atoms on, where new best plans still
+// come after many futile restarts, a run practically uses its limit (each
+// restart costs a whole stagnation window of at least 5000 rounds).
 int futile_restarts(const schedule::Problem& p);
 
 // The rounds' end without a round budget (`--method lns` and exact's lns
 // stage): a stagnation of 5000 rounds, or 100 per atom, without a new best
-// plan; under a time limit (`timed`) a restart there instead, until the
-// restarts settle (futile_restarts).
-void set_anytime_rule(const schedule::Problem& p, bool timed, LnsOptions& o);
+// plan; under a time or node limit (`limited`) a restart there instead,
+// until the restarts settle (futile_restarts).
+void set_anytime_rule(const schedule::Problem& p, bool limited, LnsOptions& o);
 
 // When the trajectory first came within `fraction` of its last cost (0 when empty).
 double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction);
