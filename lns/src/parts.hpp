@@ -126,8 +126,8 @@ class Legs {
 
 // Removal moves (docs/algorithms.md): each returns the atoms taken out of the
 // sequences; the alternative move also changes the selection.
-enum class Removal { Random, Related, Route, Worst, Operand, Alternative };
-constexpr int kRemovals = 6;
+enum class Removal { Random, Related, Route, Worst, Operand, Alternative, Critical };
+constexpr int kRemovals = 7;
 std::vector<int> remove_atoms(Removal r, int q, Solution& s, const TermIndex& ti, Legs& legs, Rng& rng);
 
 // Puts the atoms back (cheapest-insertion with regret) where the order `rank` (from global_order; empty: none)

@@ -16,7 +16,7 @@ namespace {
 
 using detail::Removal;
 
-// The operators: the six removals repaired greedily, then two repaired
+// The operators: the seven removals repaired greedily, then two repaired
 // exactly (a small removal; a running `+` with every branch tried).
 constexpr int kExactOp = detail::kRemovals, kExactAltOp = detail::kRemovals + 1;
 constexpr int kOps = detail::kRemovals + 2;
@@ -116,10 +116,12 @@ Repaired greedy_round(Ctx& c, int op, int placed, const std::vector<double>& ran
 }
 
 
-// A small removal (random, related, a route run or the worst), repaired
-// greedily and then exactly with the greedy plan's cost to beat.
+// A small removal (random, related, a route run, the worst or the
+// critical chain), repaired greedily and then exactly with the greedy
+// plan's cost to beat.
 Repaired exact_round(Ctx& c, const std::vector<double>& rank, detail::Solution& cand) {
-  const auto kind = static_cast<Removal>(c.rng.below(4));
+  constexpr Removal kinds[] = {Removal::Random, Removal::Related, Removal::Route, Removal::Worst, Removal::Critical};
+  const Removal kind = kinds[c.rng.below(5)];
   auto moved = detail::remove_atoms(kind, exact_removal_size(c.o.exact_size, c.rng), cand, c.ti, c.legs, c.rng);
   if (moved.empty()) return Repaired::None;
   ++c.st.exact;
