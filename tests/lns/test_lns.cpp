@@ -38,6 +38,13 @@ schedule::SolveResult run_greedy(const schedule::Problem& p) {
   return g.solve(p, {}, schedule::Termination());
 }
 
+// A plan's JSON without its wall-clock stats (as --deterministic writes it).
+nlohmann::json without_clock(const schedule::Plan& plan) {
+  auto j = schedule::to_json(plan);
+  schedule::drop_wall_clock(j["stats"], lns::LnsPlanner().specs().stats);
+  return j;
+}
+
 testing::Instance generated(const std::string& family, int vehicles, int tasks, std::uint64_t seed,
                             mission::CostKind cost) {
   return testing::instance_from_scenario(bench::generate({family, vehicles, tasks, seed}), cost);
@@ -88,13 +95,8 @@ TEST_CASE("lns: the same seed and budget give the same plan") {
     const auto b = run_lns(in.problem, 300, 7);
     REQUIRE(a.plan);
     REQUIRE(b.plan);
-    auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
-    // Every wall-clock stat out (as --deterministic does), the rest equal.
-    for (const char* k : {"seconds_to_best", "trajectory_seconds", "seconds_to_1pct"}) {
-      ja["stats"].erase(k);
-      jb["stats"].erase(k);
-    }
-    CHECK(ja == jb);
+    // Every wall-clock stat out, the rest equal.
+    CHECK(without_clock(*a.plan) == without_clock(*b.plan));
     CHECK(schedule::verify(in.problem, *a.plan).empty());
   }
 }
@@ -154,11 +156,8 @@ TEST_CASE("lns: the exact repair and the waits estimate are deterministic and ne
       REQUIRE(g.plan);
       REQUIRE(a.plan);
       REQUIRE(b.plan);
-      auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
-      lns::LnsPlanner planner;
-      schedule::drop_wall_clock(ja["stats"], planner.specs().stats);
-      schedule::drop_wall_clock(jb["stats"], planner.specs().stats);
-      CHECK(ja == jb);
+      const auto ja = without_clock(*a.plan);
+      CHECK(ja == without_clock(*b.plan));
       CHECK(ja["stats"]["exact_repairs"].get<long long>() > 0);
       CHECK(ja["stats"]["exact_complete"].get<long long>() <= ja["stats"]["exact_repairs"].get<long long>());
       CHECK(schedule::verify(in.problem, *a.plan).empty());
@@ -314,12 +313,7 @@ TEST_CASE("lns: a node limit restarts as a time limit does, deterministically") 
   const auto b = planner.solve(in.problem, {}, schedule::Termination::node_limit(budget));
   REQUIRE(a.plan);
   REQUIRE(b.plan);
-  auto ja = schedule::to_json(*a.plan), jb = schedule::to_json(*b.plan);
-  for (const char* k : {"seconds_to_best", "trajectory_seconds", "seconds_to_1pct"}) {
-    ja["stats"].erase(k);
-    jb["stats"].erase(k);
-  }
-  CHECK(ja == jb);  // bit for bit, settle rule included
+  CHECK(without_clock(*a.plan) == without_clock(*b.plan));  // bit for bit, settle rule included
   CHECK(a.plan->cost <= plain.plan->cost + 1e-9);
   CHECK(schedule::verify(in.problem, *a.plan).empty());
   if (a.status != Status::Optimal) {

@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 
+#include "lns_test_util.hpp"
 #include "parts.hpp"
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/schedule/timing.hpp"
@@ -49,25 +50,6 @@ double brute_force(const schedule::Problem& p, const std::vector<int>& atoms, st
   return best;
 }
 
-// The greedy plan of p as a timed Solution (false: none).
-bool start_of(const schedule::Problem& p, Solution& s) {
-  bnb::GreedyPlanner g;
-  const auto r = g.solve(p, {}, schedule::Termination());
-  if (!r.plan) return false;
-  s.seq.assign(static_cast<std::size_t>(p.m().vehicle_count()), {});
-  s.selected.assign(static_cast<std::size_t>(p.atom_count()), 0);
-  for (std::size_t v = 0; v < r.plan->vehicles.size(); ++v)
-    for (const auto& so : r.plan->vehicles[v].schedule) {
-      s.seq[v].push_back({so.atom, so.option});
-      s.selected[static_cast<std::size_t>(so.atom)] = 1;
-    }
-  const auto t = schedule::earliest_timing(p, schedule::Assignment{s.seq});
-  if (!t.feasible) return false;
-  s.cost = t.cost;
-  s.start = t.start;
-  return true;
-}
-
 std::vector<int> take_out(Solution& s, int q, lns::detail::Rng& rng) {
   std::vector<int> placed;
   for (const auto& r : s.seq)
@@ -100,7 +82,7 @@ TEST_CASE("lns exact repair: the brute-force re-insertion, never worse than the 
         const schedule::Problem& p = in.problem;
         INFO(fmt::format("seed {} cost {} dubins {} timed {}", seed, mission::to_string(cost), dubins, timed));
         Solution s;
-        if (!start_of(p, s)) continue;
+        if (!testing::greedy_solution(p, s)) continue;
         lns::detail::TermIndex ti(p.term, p.atom_count());
         lns::detail::Legs legs(p);
         lns::detail::Rng rng(seed);
@@ -146,7 +128,7 @@ TEST_CASE("lns exact repair: an incumbent to beat is kept when nothing is cheape
                                         mission::CostKind::Minmax);
   const schedule::Problem& p = in.problem;
   Solution s;
-  REQUIRE(start_of(p, s));
+  REQUIRE(testing::greedy_solution(p, s));
   lns::detail::TermIndex ti(p.term, p.atom_count());
   lns::detail::Legs legs(p);
   lns::detail::Rng rng(9);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "lns_test_util.hpp"
 #include "parts.hpp"
 #include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/planners.hpp"
@@ -21,25 +22,6 @@ using lns::detail::Removal;
 using lns::detail::Solution;
 
 namespace {
-
-// The greedy plan of p as a timed Solution (false: none).
-bool start_of(const schedule::Problem& p, Solution& s) {
-  bnb::GreedyPlanner g;
-  const auto r = g.solve(p, {}, schedule::Termination());
-  if (!r.plan) return false;
-  s.seq.assign(static_cast<std::size_t>(p.m().vehicle_count()), {});
-  s.selected.assign(static_cast<std::size_t>(p.atom_count()), 0);
-  for (std::size_t v = 0; v < r.plan->vehicles.size(); ++v)
-    for (const auto& so : r.plan->vehicles[v].schedule) {
-      s.seq[v].push_back({so.atom, so.option});
-      s.selected[static_cast<std::size_t>(so.atom)] = 1;
-    }
-  const auto t = schedule::earliest_timing(p, schedule::Assignment{s.seq});
-  if (!t.feasible) return false;
-  s.cost = t.cost;
-  s.start = t.start;
-  return true;
-}
 
 bool placed_in(const Solution& s, int atom) {
   for (const auto& r : s.seq)
@@ -56,7 +38,7 @@ TEST_CASE("lns critical removal: the late chain and its neighbours, put back int
     const schedule::Problem& p = in.problem;
     INFO(family);
     Solution s;
-    REQUIRE(start_of(p, s));
+    REQUIRE(testing::greedy_solution(p, s));
     lns::detail::TermIndex ti(p.term, p.atom_count());
     lns::detail::Legs legs(p);
     // The objective that ends last, by the plan's timing.
