@@ -28,6 +28,8 @@ schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedu
     // Seeded with the greedy dive's plan: its routes and, for minmax, its
     // cost as the cap bisection's upper end.
     colgen::RouteBoundOptions ro;
+    if (auto n = o.values.get_int("cg_ng")) ro.ng_size = static_cast<int>(*n);
+    if (auto n = o.values.get_int("cg_cuts")) ro.max_cuts = static_cast<int>(*n);
     SearchOptions dive = so;
     dive.first_incumbent_only = true;
     const SearchResult d = tree_search(p, dive, cs);
@@ -65,7 +67,23 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
   cgb.help =
       "first compute the column-generation bound (seeded with the greedy plan; a quarter of the time left) and stop "
       "once a plan meets it";
-  s.options = {dom, cgb};
+  schedule::OptionSpec ng;
+  ng.name = "cg_ng";
+  ng.flag = "--cg-ng";
+  ng.type = schedule::OptionType::Int;
+  ng.min = 1;
+  ng.max = 31;
+  ng.default_text = std::to_string(colgen::RouteBoundOptions{}.ng_size);
+  ng.help = "with --cg-bound: the ng-neighbourhood size of its pricing (the atom included; 31: elementary up to 31 atoms)";
+  schedule::OptionSpec cuts;
+  cuts.name = "cg_cuts";
+  cuts.flag = "--cg-cuts";
+  cuts.type = schedule::OptionType::Int;
+  cuts.min = 0;
+  cuts.max = 64;
+  cuts.default_text = std::to_string(colgen::RouteBoundOptions{}.max_cuts);
+  cuts.help = "with --cg-bound, minmax: at most this many subset-row cuts in its bisection over caps (0: none)";
+  s.options = {dom, cgb, ng, cuts};
   s.stats = detail::search_stat_specs();
   for (auto& c : colgen::stat_specs()) s.stats.push_back(std::move(c));
   return s;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -89,8 +90,11 @@ inline Clock next_step(const VehicleGraph& g, const Clock& c, int i, int j) {
   return {t, std::max(c.cost, t + ob.tail)};
 }
 double route_cost(const VehicleGraph& g, const std::vector<int>& nodes);
-// Routes up to this cost count as within a cap T (a superset: rounding).
-inline double cap_limit(double T) { return T + 1e-9 * std::max(1.0, std::abs(T)); }
+// Routes up to this cost count as within a cap T (a superset: rounding
+// between this clock and the timing's, far below 1e-11 of a cost; small
+// enough that the cap just under a plan's cost, within exact's 1e-9
+// tolerance, leaves that plan's costliest route out).
+inline double cap_limit(double T) { return T + 1e-11 * std::max(1.0, std::abs(T)); }
 
 // Multipliers for one pricing round: per atom (pi), per vehicle the weight
 // of a route's cost (1 for cumulative, the normalised Z-row dual for
@@ -100,7 +104,18 @@ struct Duals {
   std::vector<double> weight;  // by vehicle
   std::vector<double> sigma;   // by vehicle: the convexity row's dual (which columns improve the LP)
   double objective = 0;        // the master's LP objective (a scale for tolerances)
+  // Subset-row cuts: per cut its penalty (minus its row's dual, >= 0), per
+  // atom the cuts that hold it (bit c: cut c). A route pays cut c's penalty
+  // once for every second visit to its atoms.
+  std::vector<double> mu;
+  std::vector<std::uint64_t> cut_mask;  // by atom (empty: no cuts)
 };
+
+// At most 64 subset-row cuts (a label keeps one parity bit per cut).
+constexpr int kMaxCuts = 64;
+using Triple = std::array<int, 3>;
+// A column's coefficient in the cut over atoms s: floor(visits to s / 2).
+int cut_coef(const VehicleGraph& g, const std::vector<int>& nodes, const Triple& s);
 
 struct PricingOutcome {
   bool stopped = false;    // the termination fired: the round counts for nothing
@@ -126,6 +141,7 @@ struct MasterSolve {
   // boxes; and the sum of the magnitudes of its terms (for the margin).
   double fixed_part = 0;
   double magnitude = 0;
+  std::vector<double> lambda;  // by column (in the order added): its LP value (0: not in this LP)
 };
 
 class MasterLp {
@@ -136,6 +152,12 @@ class MasterLp {
   // The columns' costs again from the graphs (after their heads changed).
   void recost();
   long long columns() const;
+  const Column& column(std::size_t j) const;  // in the order added
+  // Subset-row cuts (Jepsen et al. 2008) over triples of atoms most violated
+  // by `lambda` (a solve's), up to `max_new` and kMaxCuts in all; returns
+  // how many were added. They hold for every plan, so they stay.
+  int separate(const std::vector<double>& lambda, int max_new);
+  int cuts() const;
   // cap: the feasibility master at T (minmax): routes of cost <= T only,
   // phase-1 objective (the artificials' total).
   MasterSolve solve(const schedule::Termination& stop, std::optional<double> cap = std::nullopt);

@@ -37,6 +37,7 @@ struct Master {
   std::optional<double> upper;
   std::vector<Column> cols;
   std::set<std::pair<int, std::vector<int>>> seen;
+  std::vector<Triple> cuts;  // subset-row cuts: rows `sum floor(visits/2) lambda <= 1` after the others
   std::vector<RowDef> rows;  // rows[0, V): convexity; then atoms; structure; Z rows
   int atom_row0 = 0, zrow0 = 0;
   std::vector<Fixed> fixed;  // x_a (by atom), then y of operator nodes, then Z (minmax)
@@ -170,11 +171,20 @@ MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<dou
   for (int a = 0; a < M.A; ++a) terms[M.atom_row0 + a].push_back({art0 + a, 1});
   for (std::size_t r = 0; r < nrows; ++r)
     lp.add_row(std::move(terms[r]), M.rows[r].le ? -kInf : M.rows[r].rhs, M.rows[r].rhs);
+  const std::size_t ncuts = M.cuts.size();
+  for (const Triple& s : M.cuts) {
+    std::vector<solvers::Term> row;
+    for (std::size_t j = 0; j < M.cols.size(); ++j)
+      if (var_of[j] >= 0)
+        if (const int k = cut_coef((*M.g)[M.cols[j].vehicle], M.cols[j].nodes, s); k > 0)
+          row.push_back({var_of[j], static_cast<double>(k)});
+    lp.add_row(std::move(row), -kInf, 1);
+  }
   solvers::MilpOptions mo;
   mo.time_limit = stop.time_left();
   mo.stop_requested = [&stop] { return stop.should_stop(-1); };
   const solvers::MilpResult res = solvers::make_clp_solver()->solve(lp, mo);
-  if (!res.ok || res.status != solvers::SolveStatus::Optimal || res.row_duals.size() != nrows) {
+  if (!res.ok || res.status != solvers::SolveStatus::Optimal || res.row_duals.size() != nrows + ncuts) {
     out.message = res.message.empty() ? "the master LP was not solved" : res.message;
     return out;
   }
@@ -185,6 +195,7 @@ MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<dou
   // cap the atom rows take pi <= 1 (the artificials' reduced cost >= 0).
   for (std::size_t r = 0; r < nrows; ++r)
     if (M.rows[r].le) pi[r] = std::min(0.0, pi[r]);
+  for (std::size_t c = 0; c < ncuts; ++c) pi[nrows + c] = std::min(0.0, pi[nrows + c]);
   if (cap)
     for (int a = 0; a < M.A; ++a) pi[M.atom_row0 + a] = std::min(1.0, pi[M.atom_row0 + a]);
   Duals& d = out.duals;
@@ -192,6 +203,13 @@ MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<dou
   d.pi.assign(pi.begin() + M.atom_row0, pi.begin() + M.atom_row0 + M.A);
   d.sigma.assign(pi.begin(), pi.begin() + M.V);
   d.weight.assign(M.V, cap ? 0.0 : 1.0);
+  if (ncuts > 0) {
+    d.cut_mask.assign(M.A, 0);
+    for (std::size_t c = 0; c < ncuts; ++c) {
+      d.mu.push_back(-pi[nrows + c]);
+      for (int a : M.cuts[c]) d.cut_mask[a] |= std::uint64_t{1} << c;
+    }
+  }
   if (z) {
     double s = 0;
     for (int v = 0; v < M.V; ++v) s += -pi[M.zrow0 + v];
@@ -212,6 +230,10 @@ MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<dou
     fixed_part += pi[r] * M.rows[r].rhs;
     mag += std::abs(pi[r] * M.rows[r].rhs);
   }
+  for (std::size_t c = 0; c < ncuts; ++c) {  // right-hand side 1
+    fixed_part += pi[nrows + c];
+    mag += std::abs(pi[nrows + c]);
+  }
   for (std::size_t f = 0; f < M.fixed.size(); ++f) {
     if (fvar[f] < 0) continue;
     const Fixed& F = M.fixed[f];
@@ -227,9 +249,85 @@ MasterSolve MasterLp::solve(const schedule::Termination& stop, std::optional<dou
     fixed_part += best;
     mag += std::abs(best);
   }
+  out.lambda.assign(M.cols.size(), 0.0);
+  for (std::size_t j = 0; j < M.cols.size(); ++j)
+    if (var_of[j] >= 0 && static_cast<std::size_t>(var_of[j]) < res.solution.size())
+      out.lambda[j] = res.solution[var_of[j]];
   out.fixed_part = fixed_part;
   out.magnitude = mag;
   return out;
+}
+
+}  // namespace spaplan::colgen::detail
+
+namespace spaplan::colgen::detail {
+
+int cut_coef(const VehicleGraph& g, const std::vector<int>& nodes, const Triple& s) {
+  int k = 0;
+  for (int j : nodes) {
+    const int a = g.nodes[j].atom;
+    k += a == s[0] || a == s[1] || a == s[2];
+  }
+  return k / 2;
+}
+
+const Column& MasterLp::column(std::size_t j) const { return m_->cols[j]; }
+
+int MasterLp::cuts() const { return static_cast<int>(m_->cuts.size()); }
+
+// Every atom is flown at most once in a plan, so at most one of its routes
+// visits two or more atoms of a triple: sum floor(visits/2) lambda <= 1
+// holds for every plan. Separation by enumeration over the triples with a
+// pair that some positive column visits together (no other triple can be
+// violated: its every coefficient is 0).
+int MasterLp::separate(const std::vector<double>& lambda, int max_new) {
+  Master& M = *m_;
+  const int A = M.A;
+  max_new = std::min(max_new, kMaxCuts - static_cast<int>(M.cuts.size()));
+  if (max_new <= 0 || A < 3 || A > 400) return 0;
+  std::vector<std::vector<int>> counts;  // per positive column: visits by atom
+  std::vector<double> lam;
+  std::vector<char> pair(static_cast<std::size_t>(A) * A, 0);
+  for (std::size_t j = 0; j < M.cols.size() && j < lambda.size(); ++j) {
+    if (!(lambda[j] > 1e-9)) continue;
+    std::vector<int> cnt(A, 0);
+    std::vector<int> at;
+    for (int node : M.cols[j].nodes) {
+      const int a = (*M.g)[M.cols[j].vehicle].nodes[node].atom;
+      if (cnt[a]++ == 0) at.push_back(a);
+    }
+    if (M.cols[j].nodes.size() < 2) continue;
+    for (int a : at)
+      for (int b : at) pair[static_cast<std::size_t>(a) * A + b] = 1;
+    counts.push_back(std::move(cnt));
+    lam.push_back(lambda[j]);
+  }
+  std::set<Triple> have(M.cuts.begin(), M.cuts.end());
+  std::vector<std::pair<double, Triple>> found;
+  auto together = [&](int a, int b) { return pair[static_cast<std::size_t>(a) * A + b] != 0; };
+  for (int a = 0; a < A; ++a)
+    for (int b = a + 1; b < A; ++b)
+      for (int c = b + 1; c < A; ++c) {
+        if (!together(a, b) && !together(a, c) && !together(b, c)) continue;
+        double lhs = 0;
+        for (std::size_t q = 0; q < counts.size(); ++q) lhs += ((counts[q][a] + counts[q][b] + counts[q][c]) / 2) * lam[q];
+        if (lhs > 1 + 1e-4 && !have.count({a, b, c})) found.push_back({lhs, {a, b, c}});
+      }
+  // The most violated first (ties by the triple: deterministic).
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  // At most two cuts per atom in one pass (else they crowd round one spot).
+  std::vector<int> used(A, 0);
+  int added = 0;
+  for (const auto& [lhs, s] : found) {
+    if (added >= max_new) break;
+    if (used[s[0]] >= 2 || used[s[1]] >= 2 || used[s[2]] >= 2) continue;
+    for (int a : s) ++used[a];
+    M.cuts.push_back(s);
+    ++added;
+  }
+  return added;
 }
 
 }  // namespace spaplan::colgen::detail

@@ -16,6 +16,7 @@ struct Label {
   int node = -1;
   int visits = 0;
   std::uint32_t mem = 0;  // bits over ng[atom of node]
+  std::uint64_t sr = 0;   // per subset-row cut: an odd number of visits to its atoms so far
   double cost = 0;        // the reduced cost of the route ending here: weight * clock.cost + dual
   double dual = 0;        // minus the atoms' prices so far
   Clock clock;            // its end and its cost (for a cap)
@@ -30,17 +31,32 @@ struct Key {
   std::uint32_t mem = 0;
   int visits = 0;
   int idx = -1;  // the label
+  std::uint64_t sr = 0;
 };
-Key key_of(const Label& L, int idx) { return {L.cost, L.dual, L.clock.t, L.clock.cost, L.mem, L.visits, idx}; }
+Key key_of(const Label& L, int idx) { return {L.cost, L.dual, L.clock.t, L.clock.cost, L.mem, L.visits, idx, L.sr}; }
+
+// The penalties of the cuts in `bits`.
+double penalty(const std::vector<double>& mu, std::uint64_t bits) {
+  double s = 0;
+  for (int c = 0; bits != 0; ++c, bits >>= 1)
+    if (bits & 1U) s += mu[c];
+  return s;
+}
 
 // Whether E dominates L (same node): every completion of L costs E's
 // completion at least as much and, at a cap, fits wherever L's does. A
 // completion's reduced cost is dual + w * max(M, F(t)) with M the cost so
 // far and F non-decreasing in the end t; with no heads F(t) - t is a
 // constant, with heads F has slope at most 1 (a wait absorbs lateness).
-bool dominates(const Key& E, const Key& L, double w, bool waits, bool cap) {
-  if (!(E.visits <= L.visits && E.cost <= L.cost && (E.mem & ~L.mem) == 0)) return false;
-  if (waits ? !(E.dual + w * std::max(0.0, E.t - L.t) <= L.dual) : !(E.dual + w * E.t <= L.dual + w * L.t))
+// With subset-row cuts a completion costs E at most the penalties of the
+// cuts odd for E and even for L more than it costs L (Jepsen et al. 2008).
+bool dominates(const Key& E, const Key& L, double w, bool waits, bool cap, const std::vector<double>& mu) {
+  if (!(E.visits <= L.visits && (E.mem & ~L.mem) == 0)) return false;
+  const std::uint64_t odd = E.sr & ~L.sr;
+  const double pen = odd == 0 ? 0.0 : penalty(mu, odd);
+  if (!(E.cost + pen <= L.cost)) return false;
+  if (waits ? !(E.dual + pen + w * std::max(0.0, E.t - L.t) <= L.dual)
+            : !(E.dual + pen + w * E.t <= L.dual + w * L.t))
     return false;
   return !cap || (E.t <= L.t && E.m <= L.m);
 }
@@ -88,6 +104,59 @@ Completion completions(const VehicleGraph& g, const std::vector<double>& nv, dou
   return c;
 }
 
+// At a cap: the least dual part of a walk (consecutive atoms differ) after
+// node j whose steps (leg plus duration: waits only add) take at most k
+// buckets of `dt` in all, each step counted as floor(step / dt) >= 1
+// buckets (so a walk of at most R seconds fits floor(R / dt) buckets).
+// Empty (`dt` 0) when some step is shorter than a bucket's floor or the
+// table would be large.
+struct Budgeted {
+  std::vector<double> g;  // g[k * n + j]
+  double dt = 0;
+  int buckets = 0, n = 0;
+  double at(double remaining, int j) const {
+    const int k = std::min(buckets - 1, static_cast<int>(std::floor(remaining / dt)));
+    return k < 0 ? 0.0 : g[static_cast<std::size_t>(k) * n + j];
+  }
+};
+
+Budgeted budgeted(const VehicleGraph& g, const std::vector<double>& nv, double limit) {
+  Budgeted b;
+  const int n = g.n();
+  double shortest = kInf;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (g.nodes[i].atom != g.nodes[k].atom) shortest = std::min(shortest, g.arc(i, k) + g.nodes[k].dur);
+  if (!(shortest > 0) || !std::isfinite(shortest) || !std::isfinite(limit) || limit <= 0) return b;
+  const double dt = std::max(shortest, limit / 512);
+  const int B = static_cast<int>(std::floor(limit / dt)) + 1;
+  if (static_cast<double>(B) * n * n > 8e6) return b;
+  // Steps in whole buckets, each at least 1 (dt <= shortest) when dt == shortest;
+  // else a step shorter than dt counts 0 buckets and the table is not built.
+  std::vector<int> steps(static_cast<std::size_t>(n) * n, 0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k) {
+      const int q = static_cast<int>(std::floor((g.arc(i, k) + g.nodes[k].dur) / dt));
+      if (g.nodes[i].atom != g.nodes[k].atom && q < 1) return b;
+      steps[static_cast<std::size_t>(i) * n + k] = q;
+    }
+  b.dt = dt;
+  b.buckets = B;
+  b.n = n;
+  b.g.assign(static_cast<std::size_t>(B) * n, 0.0);
+  for (int k = 1; k < B; ++k)
+    for (int j = 0; j < n; ++j) {
+      double best = b.g[static_cast<std::size_t>(k - 1) * n + j];
+      for (int m = 0; m < n; ++m) {
+        const int q = steps[static_cast<std::size_t>(j) * n + m];
+        if (g.nodes[j].atom == g.nodes[m].atom || q > k) continue;
+        best = std::min(best, nv[m] + b.g[static_cast<std::size_t>(k - q) * n + m]);
+      }
+      b.g[static_cast<std::size_t>(k) * n + j] = best;
+    }
+  return b;
+}
+
 std::vector<int> path_of(const std::vector<Label>& all, int i) {
   std::vector<int> nodes;
   for (; i >= 0; i = all[i].parent) nodes.push_back(all[i].node);
@@ -116,6 +185,9 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     sv[j] = w * (g.ready + g.start_leg[j]) + nv[j];
   }
   const Completion h = completions(g, nv, w, K, 64);
+  // At a cap without a route-cost weight (the phase-1 master), the time
+  // left under the cap also bounds what a completion can collect.
+  const Budgeted tb = cap && w == 0 ? budgeted(g, nv, limit) : Budgeted{};
   double walk = empty;
   for (int j = 0; j < n; ++j) walk = std::min(walk, sv[j] + h.at(K - 1, j));
 
@@ -152,7 +224,9 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     if (L.clock.cost > limit) return true;  // over the cap: no route through it is allowed
     // Pruned: no completion of it gets below the threshold (its cost is at
     // least its end, which grows by at least the walk's legs and durations).
-    if (L.dual + w * L.clock.t + h.at(K - L.visits, L.node) >= threshold()) {
+    double rest = h.at(K - L.visits, L.node);
+    if (tb.dt > 0) rest = std::max(rest, tb.at(limit - L.clock.t, L.node));
+    if (L.dual + w * L.clock.t + rest >= threshold()) {
       best = std::min(best, L.cost);
       return true;
     }
@@ -160,11 +234,11 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     const int idx = static_cast<int>(all.size());
     const Key k = key_of(L, idx);
     for (const Key& e : b)
-      if (dominates(e, k, w, g.waits, capped)) return true;
+      if (dominates(e, k, w, g.waits, capped, d.mu)) return true;
     // The labels L dominates leave the bucket and die.
     std::size_t keep_n = 0;
     for (std::size_t q = 0; q < b.size(); ++q) {
-      if (dominates(k, b[q], w, g.waits, capped))
+      if (dominates(k, b[q], w, g.waits, capped, d.mu))
         all[b[q].idx].alive = false;
       else
         b[keep_n++] = b[q];
@@ -181,10 +255,16 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     return static_cast<long long>(all.size()) <= o.max_labels;
   };
   bool ok = true;
-  auto label = [&](int j, int visits, std::uint32_t mem, double dual, Clock c, int parent) {
-    return Label{j, visits, mem, w * c.cost + dual, dual, c, parent, true};
+  // Penalties only add to a route's reduced cost: the walk relaxation
+  // (without them) still bounds every completion.
+  const bool cuts = !d.cut_mask.empty();
+  auto label = [&](int j, int visits, std::uint32_t mem, std::uint64_t sr, double dual, Clock c, int parent) {
+    return Label{j, visits, mem, sr, w * c.cost + dual, dual, c, parent, true};
   };
-  for (int j = 0; j < n && ok; ++j) ok = offer(label(j, 1, 1U, -d.pi[g.nodes[j].atom], first_step(g, j), -1));
+  for (int j = 0; j < n && ok; ++j) {
+    const int a = g.nodes[j].atom;
+    ok = offer(label(j, 1, 1U, cuts ? d.cut_mask[a] : 0, -d.pi[a], first_step(g, j), -1));
+  }
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -207,7 +287,11 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
             const int p = ng_pos(nb, na[i]);
             if (p > 0) mem |= 1U << p;
           }
-        ok = offer(label(k, from.visits + 1, mem, from.dual - d.pi[b], next_step(g, from.clock, from.node, k), li));
+        // A cut odd before the step and holding b: a second visit, paid.
+        const std::uint64_t cm = cuts ? d.cut_mask[b] : 0;
+        const double pay = (from.sr & cm) == 0 ? 0.0 : penalty(d.mu, from.sr & cm);
+        ok = offer(label(k, from.visits + 1, mem, from.sr ^ cm, from.dual - d.pi[b] + pay,
+                         next_step(g, from.clock, from.node, k), li));
       }
     }
   }

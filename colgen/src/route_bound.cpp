@@ -42,6 +42,7 @@ struct Round {
   double lp = 0;
   bool exact = true;
   std::vector<Column> fresh;
+  std::vector<double> lambda;  // the master's solution, by column
   std::string status, message;
 };
 
@@ -73,6 +74,7 @@ Round round(Context& c, std::optional<double> cap) {
     return out;
   }
   out.lp = ms.objective;
+  out.lambda = ms.lambda;
   // A quick pricing first (a small label budget: its bound is the walk
   // relaxation's where it is cut short); the full one only for the
   // vehicles cut short, and only when the quick one found no column at all.
@@ -125,42 +127,135 @@ bool advance(Context& c, Round& rd) {
   return true;
 }
 
+// An integral cover in a cap's master: one route per vehicle covering
+// every atom row once, so a plan's assignment (its legality and cost are
+// the timing's to judge).
+std::optional<schedule::Assignment> integral_cover(const Context& c, const Round& rd, double& worst) {
+  if (!(rd.lp <= 1e-9)) return std::nullopt;  // artificials in use
+  schedule::Assignment a;
+  a.sequences.resize(c.g.size());
+  worst = -kInf;
+  int chosen = 0;
+  for (std::size_t j = 0; j < rd.lambda.size(); ++j) {
+    const double x = rd.lambda[j];
+    if (x <= 1e-9) continue;
+    if (x < 1 - 1e-9) return std::nullopt;
+    const Column& col = c.lp.column(j);
+    for (int node : col.nodes)
+      a.sequences[col.vehicle].push_back({c.g[col.vehicle].nodes[node].atom, c.g[col.vehicle].nodes[node].option});
+    worst = std::max(worst, col.cost);
+    ++chosen;
+  }
+  if (chosen != static_cast<int>(c.g.size())) return std::nullopt;
+  return a;
+}
+
+enum class Cap { Proven, Covered, Stopped };
+
+// Decides one cap T: Proven when a round's Lagrangian bound of the phase-1
+// master is > 0 (no plan has every route within T), Covered when its LP
+// reaches 0 after convergence and the cuts (some fractional cover exists);
+// an integral cover found on the way is kept in c.r.plan.
+Cap decide(Context& c, double T, bool cuts, std::string& note) {
+  for (int it = 0; it < c.o.max_iterations; ++it) {
+    Round rd = round(c, T);
+    if (!rd.done) {
+      note = rd.status;
+      return Cap::Stopped;
+    }
+    ++c.r.cap_rounds;
+    if (rd.L > 0) return Cap::Proven;
+    if (advance(c, rd)) continue;
+    if (rd.status != "converged" && rd.status != "stalled") {
+      note = rd.status;
+      return Cap::Stopped;
+    }
+    double worst = kInf;
+    if (auto a = integral_cover(c, rd, worst); a && (!c.r.plan || worst < c.r.plan_cost)) {
+      c.r.plan = std::move(a);
+      c.r.plan_cost = worst;
+    }
+    // A fractional cover: subset-row cuts it violates, if any, and the
+    // same cap again; else T is too high to prove here.
+    if (cuts && rd.status == "converged" && c.lp.cuts() < c.o.max_cuts &&
+        c.lp.separate(rd.lambda, std::min(c.o.cuts_per_round, c.o.max_cuts - c.lp.cuts())) > 0) {
+      c.r.cuts = c.lp.cuts();
+      continue;
+    }
+    return Cap::Covered;
+  }
+  note = "iteration_limit";
+  return Cap::Stopped;
+}
+
 // Minmax: the largest cap T in (lo, hi) at which no cover by routes of
 // cost <= T exists is a bound (every plan's routes cost at most its
-// completions). Bisection; each T is decided by a Lagrangian bound > 0 of
-// the phase-1 master (proved: no plan ends by T) or by its LP reaching 0
-// (some fractional cover exists: T is too high to prove).
-double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
+// completions). Bisection over [lo, hi], `steps` caps: an integral cover
+// at a cap lowers hi to its costliest route (`known`, a plan's cost);
+// `covered` is the least cap with a cover.
+struct Bisection {
+  double lo, hi, known;
+  double covered = kInf;
   double proven = -kInf;
-  for (int s = 0; s < steps && hi - lo > 1e-4 * std::max(1.0, hi); ++s) {
-    const double T = 0.5 * (lo + hi);
-    bool decided = false;
-    for (int it = 0; it < c.o.max_iterations && !decided; ++it) {
-      Round rd = round(c, T);
-      if (!rd.done) {
-        note = rd.status;
-        return proven;
-      }
-      ++c.r.cap_rounds;
-      if (rd.L > 0) {  // no cover: every plan ends after T
-        proven = T;
-        lo = T;
-        decided = true;
-      } else if (!advance(c, rd)) {
-        if (rd.status != "converged" && rd.status != "stalled") {
-          note = rd.status;
-          return proven;
-        }
-        hi = T;  // the LP covers everything by T: not provable here
-        decided = true;
-      }
+};
+
+// The bound is usually near lo (the Z-LP's), and a cap far above it costs
+// many rounds to cover: the caps gallop up from lo (steps of 1/64 of the
+// interval, doubling while proven) until the first cover, then halve.
+bool bisect_steps(Context& c, Bisection& b, int steps, bool cuts, std::string& note) {
+  double stride = (b.hi - b.lo) / 64;
+  for (int s = 0; s < steps && b.hi - b.lo > 1e-4 * std::max(1.0, b.hi); ++s) {
+    const double T = stride > 0 ? std::min(b.lo + stride, 0.5 * (b.lo + b.hi)) : 0.5 * (b.lo + b.hi);
+    const Cap d = decide(c, T, cuts, note);
+    if (d == Cap::Stopped) return false;
+    if (d == Cap::Proven) {
+      b.proven = b.lo = T;
+      stride *= 2;
+      continue;
     }
-    if (!decided) {
-      note = "iteration_limit";
-      return proven;
+    stride = 0;
+    b.hi = T;
+    b.covered = std::min(b.covered, T);
+    if (c.r.plan && c.r.plan_cost < b.known) {
+      b.known = c.r.plan_cost;
+      b.hi = std::min(b.hi, b.known);
     }
   }
-  return proven;
+  return true;
+}
+
+// First without cuts (fast pricing); then the cap just under the cheapest
+// known plan cost U (hi's start or an integral cover's; meeting U within
+// exact's 1e-9 tolerance), when no cover was found below it: proven, no
+// plan costs less than U to within it. Then, with subset-row cuts, the
+// bisection again below the least cover, and the cap under U once more
+// when an integral cover lowered U.
+double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
+  Bisection b{lo, hi, hi};
+  if (!bisect_steps(c, b, steps, false, note)) return b.proven;
+  double tried = kInf;  // the last cap tried under U
+  auto under_known = [&](bool cuts) {
+    const double T = b.known - 0.5e-9 * std::max(1.0, std::abs(b.known));
+    // (A cover at a lower cap would cover at T too: more routes fit.)
+    if (!(b.covered > T && T > b.lo && std::isfinite(T) && T < tried)) return Cap::Stopped;
+    tried = T;
+    const Cap d = decide(c, T, cuts, note);
+    c.r.cap_final = d == Cap::Proven ? "proven" : d == Cap::Covered ? "covered" : "stopped";
+    if (d == Cap::Proven) b.proven = T;
+    if (d == Cap::Covered) b.hi = b.covered = T;
+    return d;
+  };
+  const bool cuts = c.o.max_cuts > 0;
+  if (under_known(cuts) == Cap::Proven || !cuts || c.r.cap_final == "stopped") return b.proven;
+  // The plain LP's covers say nothing about the cut one's: from U again
+  // (or from the cap under it, covered with the cuts).
+  if (c.r.cap_final != "covered") {
+    b.hi = b.known;
+    b.covered = kInf;
+  }
+  if (!bisect_steps(c, b, steps, true, note)) return b.proven;
+  under_known(true);
+  return b.proven;
 }
 
 // Rounds until convergence or a limit; raises `best`.
@@ -280,6 +375,9 @@ void write_stats(const RouteBoundResult& r, double seconds, nlohmann::json& stat
   stats["cg_iterations"] = r.iterations;
   stats["cg_columns"] = r.columns;
   stats["cg_cap_rounds"] = r.cap_rounds;
+  stats["cg_cuts"] = r.cuts;
+  stats["cg_cap_status"] = r.cap_status.empty() ? "none" : r.cap_status;
+  stats["cg_cap_final"] = r.cap_final.empty() ? "none" : r.cap_final;
   stats["cg_cap_bound"] = r.cap_bound ? nlohmann::json(*r.cap_bound) : nlohmann::json(nullptr);
   stats["cg_heads"] = r.heads ? r.heads_status : "none";
   stats["cg_plain_bound"] = r.heads ? nlohmann::json(r.plain_bound) : nlohmann::json(nullptr);
@@ -293,6 +391,10 @@ std::vector<schedule::StatSpec> stat_specs() {
           {"cg_iterations", StatKind::Count, "completed column-generation rounds"},
           {"cg_columns", StatKind::Count, "route columns in the master at the end"},
           {"cg_cap_rounds", StatKind::Count, "minmax: rounds of the bisection over caps on route costs"},
+          {"cg_cuts", StatKind::Count, "minmax: subset-row cuts added in the bisection over caps"},
+          {"cg_cap_status", StatKind::Text, "minmax: how the bisection over caps ended (done, time_limit, ...; none: not run)"},
+          {"cg_cap_final", StatKind::Text,
+           "minmax: the cap just under the cheapest known cost: proven (no cheaper plan), covered, stopped, none (not tried)"},
           {"cg_cap_bound", StatKind::Number, "minmax: the largest cap proven infeasible, when it raised the bound"},
           {"cg_heads", StatKind::Text,
            "the phase with heads and tails: none (they change no route), or how it ended (converged, label_budget, ...)"},

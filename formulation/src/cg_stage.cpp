@@ -6,22 +6,40 @@
 
 namespace spaplan::formulation {
 
-std::optional<double> cg_stage(const schedule::Problem& p, const std::optional<schedule::Assignment>& incumbent,
-                               std::optional<double> incumbent_cost, const schedule::Termination& work,
+std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& best,
+                               std::optional<schedule::Timing>& timing, const schedule::Termination& work,
                                nlohmann::json& stats) {
   const auto t0 = std::chrono::steady_clock::now();
   schedule::Termination stop = work;
   if (auto left = work.time_left()) stop = work | schedule::Termination::time_limit(work.elapsed() + *left * kCgShare);
   colgen::RouteBoundOptions o;
-  o.initial = incumbent;
-  o.upper_bound = incumbent_cost;
+  o.initial = best;
+  if (best && timing) o.upper_bound = timing->cost;
   const colgen::RouteBoundResult r = colgen::route_bound(p, o, stop);
   stats["stages"].push_back("cg");
   colgen::write_stats(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), stats);
+  // An integral cover of a cap's master is a candidate plan: the timing
+  // judges it, and it replaces the incumbent when it is a cheaper plan.
+  stats["cg_plan_cost"] = nullptr;
+  if (r.plan) {
+    schedule::Timing t = schedule::earliest_timing(p, *r.plan);
+    if (t.feasible && !t.truncated) {
+      stats["cg_plan_cost"] = t.cost;
+      if (!timing || t.cost < timing->cost) {
+        best = *r.plan;
+        timing = std::move(t);
+      }
+    }
+  }
   if (!r.valid) return std::nullopt;
   return r.bound;
 }
 
-std::vector<schedule::StatSpec> cg_stat_specs() { return colgen::stat_specs(); }
+std::vector<schedule::StatSpec> cg_stat_specs() {
+  std::vector<schedule::StatSpec> s = colgen::stat_specs();
+  s.push_back({"cg_plan_cost", schedule::StatKind::Number,
+               "minmax: the cost of the plan read off an integral cover in the bisection over caps (null: none)"});
+  return s;
+}
 
 }  // namespace spaplan::formulation

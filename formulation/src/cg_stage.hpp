@@ -14,10 +14,11 @@ namespace spaplan::formulation {
 // Its share of the time left, when there is a time limit.
 inline constexpr double kCgShare = 0.25;
 
-// The proven bound (nullopt: none), with the stats cg_bound, cg_status,
-// cg_iterations, cg_columns and cg_seconds written to `stats`.
-std::optional<double> cg_stage(const schedule::Problem& p, const std::optional<schedule::Assignment>& incumbent,
-                               std::optional<double> incumbent_cost, const schedule::Termination& work,
+// The proven bound (nullopt: none), with colgen's stats and cg_plan_cost
+// written to `stats`. Seeded with the incumbent (`best`, its `timing`),
+// which it replaces when the bisection's integral cover is a cheaper plan.
+std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& best,
+                               std::optional<schedule::Timing>& timing, const schedule::Termination& work,
                                nlohmann::json& stats);
 
 // Their declarations (PlannerSpecs::stats).

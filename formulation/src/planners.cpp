@@ -288,7 +288,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   // budgets). It holds for both meanings of `.`.
   std::optional<double> cg;
   if (!external_stop(inc.status) && o.values.get_bool("cg").value_or(true))
-    cg = cg_stage(p, inc.best, inc.best ? std::optional<double>(inc.timing->cost) : std::nullopt, work, stats);
+    cg = cg_stage(p, inc.best, inc.timing, work, stats);
   auto meets = [](double bound, double cost) { return bound >= cost - 1e-9 * std::max(1.0, std::abs(cost)); };
   // Stage 3: the incumbent improved by lns (a share of the time left, or a
   // fixed number of rounds), unless a bound already meets it.

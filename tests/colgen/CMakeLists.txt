@@ -1,2 +1,2 @@
 spaplan_add_test(test_colgen SOURCES test_route_bound.cpp test_properties.cpp
-                 LIBS spaplan::colgen spaplan::bnb spaplan::formulation spaplan::pipeline fmt::fmt COST 100)
+                 LIBS spaplan::colgen spaplan::bnb spaplan::bench spaplan::formulation spaplan::pipeline fmt::fmt COST 100)

@@ -107,6 +107,9 @@ void check_bound(const char* travel, bool ordered = false) {
   // Sometimes few rounds: phase 2 (heads) then stops unconverged and the
   // graphs go back to the plain costs.
   if (*rc::gen::inRange(0, 4) == 0) co.max_iterations = *rc::gen::inRange(1, 4);
+  // Subset-row cuts in the bisection: off, the default, or one per separation.
+  co.max_cuts = *rc::gen::element(0, 64, 3);
+  co.cuts_per_round = *rc::gen::inRange(1, 9);
   const auto r = colgen::route_bound(p, co);
   RC_LOG() << "optimum " << opt << " bound " << r.bound << " " << r.status << " after " << r.iterations << "\n";
   RC_ASSERT(r.valid);
@@ -115,6 +118,15 @@ void check_bound(const char* travel, bool ordered = false) {
   if (r.heads) RC_ASSERT(r.bound >= r.plain_bound);
   RC_TAG(r.converged ? "converged" : r.status);
   if (r.cap_bound) RC_TAG("cap bound");
+  if (r.cuts > 0) RC_TAG("cuts");
+  if (r.cap_final == "proven") RC_TAG("proven under the known cost");
+  // An integral cover of a cap's master read as a plan: when the timing
+  // accepts it, it costs no less than the optimum.
+  if (r.plan) {
+    const schedule::Timing t = schedule::earliest_timing(p, *r.plan);
+    if (t.feasible) RC_ASSERT(t.cost >= opt - 1e-6 * std::max(1.0, std::abs(opt)));
+    RC_TAG(t.feasible ? "integral cover, a plan" : "integral cover, no plan");
+  }
   // Whether heads and tails raised the bound over the plain relaxation
   // (so that the draws exercise them).
   colgen::RouteBoundOptions plain = co;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/colgen/route_bound.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -172,4 +173,41 @@ TEST_CASE("colgen: heads and tails: work after an atom on another vehicle counts
   CHECK(r.bound <= opt * (1 + 1e-9));
   // v1 reaches A (500 m at 10 m/s) and flies it for 30 s; D lasts 45 s.
   CHECK(r.bound >= 50 + 30 + 45 - 1e-6);
+}
+
+// Generated `||` missions, minmax: the subset-row cuts and the cap just
+// under the known cost keep the bound below the optimum and never lower it;
+// where that cap is proven, the integral cover read off the bisection is a
+// plan at the optimum.
+TEST_CASE("colgen: cuts and the cap under the known cost on generated parallel missions") {
+  int proven = 0;
+  for (const auto& [V, n] : {std::pair{2, 8}, std::pair{3, 9}, std::pair{4, 10}})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      mission::Mission m(bench::generate({"parallel", V, n, seed}));
+      const schedule::Problem p = schedule::bind(m, mission::CostKind::Minmax, mission::DotSemantics::Completion);
+      const auto sr = bnb::tree_search(p, {}, {});
+      REQUIRE(sr.status == schedule::Status::Optimal);
+      const double opt = sr.timing->cost;
+      colgen::RouteBoundOptions with, without;
+      with.upper_bound = without.upper_bound = 1.2 * opt;
+      without.max_cuts = 0;
+      const auto r = colgen::route_bound(p, with);
+      const auto q = colgen::route_bound(p, without);
+      INFO(V << " x " << n << " seed " << seed << ": optimum " << opt << ", bound " << r.bound << " (" << r.cuts
+             << " cuts, final " << r.cap_final << "), without cuts " << q.bound);
+      REQUIRE(r.valid);
+      REQUIRE(q.valid);
+      CHECK(r.bound <= opt + 1e-6 * opt);
+      CHECK(r.bound >= q.bound);
+      if (r.cap_final == "proven" && r.plan) {
+        const schedule::Timing t = schedule::earliest_timing(p, *r.plan);
+        REQUIRE(t.feasible);
+        CHECK(testing::same_cost(t.cost, opt));
+        CHECK(r.bound >= t.cost - 1e-9 * t.cost);
+        ++proven;
+      }
+    }
+  // The LP at the cap under the optimum is integral-free on most of these:
+  // the cap is proven on some.
+  CHECK(proven > 0);
 }

@@ -51,6 +51,12 @@ struct RouteBoundOptions {
   // Minmax with an upper bound, after convergence: bisection steps over a
   // cap T on route costs (0: none).
   int cap_steps = 10;
+  // Minmax bisection, after a first pass without them: subset-row cuts
+  // over triples of atoms (Jepsen et al. 2008), separated where a cap's LP
+  // covers every atom fractionally; at most max_cuts in all (<= 64; 0:
+  // none), cuts_per_round per separation.
+  int max_cuts = 64;
+  int cuts_per_round = 8;
 };
 
 struct RouteBoundResult {
@@ -67,6 +73,15 @@ struct RouteBoundResult {
   std::optional<double> cap_bound;       // minmax: the largest cap proven infeasible, when above them
   std::string cap_status;                // the bisection: done, or why it stopped (empty: not run)
   long long cap_rounds = 0;              // rounds at caps
+  int cuts = 0;                          // subset-row cuts in the master at the end
+  // Minmax bisection: the routes of an integral cover of a cap's master
+  // (a candidate plan: one route per vehicle, every atom row covered once;
+  // the timing decides whether it is a plan and what it costs), the cost of
+  // its costliest route, and how the test just under the cheapest known
+  // cost ended (proven, covered, stopped; empty: not run).
+  std::optional<schedule::Assignment> plan;
+  double plan_cost = 0;
+  std::string cap_final;
   bool heads = false;                    // a second phase ran with heads and tails (they change some route)
   double plain_bound = 0;                // then: the best bound of the first phase (without them)
   std::string heads_status;              // then: how it ended (when not converged, status is the first phase's)
