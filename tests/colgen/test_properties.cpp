@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/colgen/route_bound.hpp"
 #include "spaplan/schedule/enumerate.hpp"
@@ -161,7 +162,42 @@ void check_starts() {
   for (double b : r.iteration_bounds) RC_ASSERT(below(b, sr.timing->cost));
 }
 
+// Generated missions of 6 to 10 tasks, minmax (where the bisection's
+// subset-row cuts and the cap under the known cost run), against the tree
+// search's optimum, under both meanings of `.`.
+void check_generated() {
+  const std::string family = *rc::gen::element<std::string>("parallel", "parallel", "mixed", "chain");
+  const int V = *rc::gen::inRange(2, 5), n = *rc::gen::inRange(6, 11);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
+  const auto dot = *rc::gen::element(mission::DotSemantics::Completion, mission::DotSemantics::Assignment);
+  RC_LOG() << family << " " << V << " x " << n << " seed " << seed << "\n";
+  mission::Mission m(bench::generate({family, V, n, seed}));
+  const schedule::Problem p = schedule::bind(m, mission::CostKind::Minmax, dot);
+  const auto sr = bnb::tree_search(p, {}, schedule::Termination::node_limit(200000));
+  RC_PRE(sr.status == schedule::Status::Optimal && sr.timing.has_value());
+  const double opt = sr.timing->cost;
+  colgen::RouteBoundOptions co;
+  co.upper_bound = *rc::gen::element(1.0, 1.05, 1.3) * opt;
+  co.cuts_per_round = *rc::gen::inRange(1, 9);
+  const auto r = colgen::route_bound(p, co);
+  RC_LOG() << "optimum " << opt << " bound " << r.bound << " cuts " << r.cuts << " final " << r.cap_final << "\n";
+  RC_ASSERT(r.valid);
+  RC_ASSERT(below(r.bound, opt));
+  for (double b : r.iteration_bounds) RC_ASSERT(below(b, opt));
+  if (r.plan) {
+    const schedule::Timing t = schedule::earliest_timing(p, *r.plan);
+    if (t.feasible) RC_ASSERT(t.cost >= opt - 1e-6 * std::max(1.0, std::abs(opt)));
+  }
+  RC_TAG(family);
+  if (r.cuts > 0) RC_TAG("cuts");
+  if (r.cap_final == "proven") RC_TAG("proven under the known cost");
+}
+
 }  // namespace
+
+TEST_CASE("colgen: minmax cuts and caps stay below the optimum on generated missions") {
+  rc::prop("generated", [] { check_generated(); });
+}
 
 TEST_CASE("colgen: the bound never exceeds the optimum on random missions") {
   rc::prop("euclid", [] { check_bound("euclid"); });
