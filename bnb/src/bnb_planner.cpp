@@ -74,7 +74,8 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
   ng.min = 1;
   ng.max = 31;
   ng.default_text = std::to_string(colgen::RouteBoundOptions{}.ng_size);
-  ng.help = "with --cg-bound: the ng-neighbourhood size of its pricing (the atom included; 31: elementary up to 31 atoms)";
+  ng.help =
+      "with --cg-bound: the ng-neighbourhood size of its pricing (the atom included; 31: elementary up to 31 atoms)";
   schedule::OptionSpec cuts;
   cuts.name = "cg_cuts";
   cuts.flag = "--cg-cuts";

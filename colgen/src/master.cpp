@@ -310,7 +310,8 @@ int MasterLp::separate(const std::vector<double>& lambda, int max_new) {
       for (int c = b + 1; c < A; ++c) {
         if (!together(a, b) && !together(a, c) && !together(b, c)) continue;
         double lhs = 0;
-        for (std::size_t q = 0; q < counts.size(); ++q) lhs += ((counts[q][a] + counts[q][b] + counts[q][c]) / 2) * lam[q];
+        for (std::size_t q = 0; q < counts.size(); ++q)
+          lhs += ((counts[q][a] + counts[q][b] + counts[q][c]) / 2) * lam[q];
         if (lhs > 1 + 1e-4 && !have.count({a, b, c})) found.push_back({lhs, {a, b, c}});
       }
   // The most violated first (ties by the triple: deterministic).

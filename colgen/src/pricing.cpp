@@ -114,8 +114,11 @@ struct Budgeted {
   std::vector<double> g;  // g[k * n + j]
   double dt = 0;
   int buckets = 0, n = 0;
+  // Past the table (a start state ready before 0 leaves more than the
+  // limit): no bound.
   double at(double remaining, int j) const {
-    const int k = std::min(buckets - 1, static_cast<int>(std::floor(remaining / dt)));
+    const double k = std::floor(remaining / dt);
+    if (!(k < buckets)) return -kInf;
     return k < 0 ? 0.0 : g[static_cast<std::size_t>(k) * n + j];
   }
 };

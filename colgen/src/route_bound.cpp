@@ -392,9 +392,11 @@ std::vector<schedule::StatSpec> stat_specs() {
           {"cg_columns", StatKind::Count, "route columns in the master at the end"},
           {"cg_cap_rounds", StatKind::Count, "minmax: rounds of the bisection over caps on route costs"},
           {"cg_cuts", StatKind::Count, "minmax: subset-row cuts added in the bisection over caps"},
-          {"cg_cap_status", StatKind::Text, "minmax: how the bisection over caps ended (done, time_limit, ...; none: not run)"},
+          {"cg_cap_status", StatKind::Text,
+           "minmax: how the bisection over caps ended (done, time_limit, ...; none: not run)"},
           {"cg_cap_final", StatKind::Text,
-           "minmax: the cap just under the cheapest known cost: proven (no cheaper plan), covered, stopped, none (not tried)"},
+           "minmax: the cap just under the cheapest known cost: proven (no cheaper plan), covered, stopped, "
+           "none (not tried)"},
           {"cg_cap_bound", StatKind::Number, "minmax: the largest cap proven infeasible, when it raised the bound"},
           {"cg_heads", StatKind::Text,
            "the phase with heads and tails: none (they change no route), or how it ended (converged, label_budget, ...)"},
