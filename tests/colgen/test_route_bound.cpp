@@ -8,6 +8,7 @@
 #include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/colgen/route_bound.hpp"
+#include "spaplan/pipeline/registry.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/testing/instances.hpp"
 
@@ -210,4 +211,29 @@ TEST_CASE("colgen: cuts and the cap under the known cost on generated parallel m
   // The LP at the cap under the optimum is integral-free on most of these:
   // the cap is proven on some.
   CHECK(proven > 0);
+}
+
+// Past the first tree search's budget, `exact` on a generated `||` mission
+// (minmax, no time limit: deterministic) proves its plan by the cap under
+// its cost, and the plan it returns is one the bisection read off an
+// integral cover, or the incumbent, never cheaper than that proof allows.
+TEST_CASE("colgen: exact proves a parallel minmax mission by the cap under the known cost") {
+  mission::Mission m(bench::generate({"parallel", 4, 18, 1}));
+  const schedule::Problem p = schedule::bind(m, mission::CostKind::Minmax, mission::DotSemantics::Completion);
+  auto exact = pipeline::make_planner("exact");
+  REQUIRE(exact);
+  const schedule::SolveResult r = exact->solve(p, {}, {});
+  REQUIRE(r.plan);
+  INFO(r.plan->stats.dump());
+  CHECK(r.status == schedule::Status::Optimal);
+  CHECK(r.plan->stats.value("proved_by", "") == "cg");
+  CHECK(r.plan->stats.value("cg_cap_final", "") == "proven");
+  CHECK(r.lower_bound >= r.plan->cost - 1e-9 * r.plan->cost);
+  // The bound is a cap proven without a cover: strictly below the cost.
+  CHECK(r.plan->stats.value("cg_bound", 0.0) < r.plan->cost);
+  // Cross-check: the greedy plan costs no less.
+  auto greedy = pipeline::make_planner("greedy");
+  const schedule::SolveResult g = greedy->solve(p, {}, {});
+  REQUIRE(g.plan);
+  CHECK(g.plan->cost >= r.plan->cost);
 }
