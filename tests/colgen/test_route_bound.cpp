@@ -5,8 +5,10 @@
 
 #include <cmath>
 
+#include "spaplan/bench/generator.hpp"
 #include "spaplan/bnb/tree_search.hpp"
 #include "spaplan/colgen/route_bound.hpp"
+#include "spaplan/pipeline/registry.hpp"
 #include "spaplan/schedule/enumerate.hpp"
 #include "spaplan/testing/instances.hpp"
 
@@ -172,4 +174,66 @@ TEST_CASE("colgen: heads and tails: work after an atom on another vehicle counts
   CHECK(r.bound <= opt * (1 + 1e-9));
   // v1 reaches A (500 m at 10 m/s) and flies it for 30 s; D lasts 45 s.
   CHECK(r.bound >= 50 + 30 + 45 - 1e-6);
+}
+
+// Generated `||` missions, minmax: the subset-row cuts and the cap just
+// under the known cost keep the bound below the optimum and never lower it;
+// where that cap is proven, the integral cover read off the bisection is a
+// plan at the optimum.
+TEST_CASE("colgen: cuts and the cap under the known cost on generated parallel missions") {
+  int proven = 0;
+  for (const auto& [V, n] : {std::pair{2, 8}, std::pair{3, 9}, std::pair{4, 10}})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      mission::Mission m(bench::generate({"parallel", V, n, seed}));
+      const schedule::Problem p = schedule::bind(m, mission::CostKind::Minmax, mission::DotSemantics::Completion);
+      const auto sr = bnb::tree_search(p, {}, {});
+      REQUIRE(sr.status == schedule::Status::Optimal);
+      const double opt = sr.timing->cost;
+      colgen::RouteBoundOptions with, without;
+      with.upper_bound = without.upper_bound = 1.2 * opt;
+      without.max_cuts = 0;
+      const auto r = colgen::route_bound(p, with);
+      const auto q = colgen::route_bound(p, without);
+      INFO(V << " x " << n << " seed " << seed << ": optimum " << opt << ", bound " << r.bound << " (" << r.cuts
+             << " cuts, final " << r.cap_final << "), without cuts " << q.bound);
+      REQUIRE(r.valid);
+      REQUIRE(q.valid);
+      CHECK(r.bound <= opt + 1e-6 * opt);
+      CHECK(r.bound >= q.bound);
+      if (r.cap_final == "proven" && r.plan) {
+        const schedule::Timing t = schedule::earliest_timing(p, *r.plan);
+        REQUIRE(t.feasible);
+        CHECK(testing::same_cost(t.cost, opt));
+        CHECK(r.bound >= t.cost - 1e-9 * t.cost);
+        ++proven;
+      }
+    }
+  // The LP at the cap under the optimum is integral-free on most of these:
+  // the cap is proven on some.
+  CHECK(proven > 0);
+}
+
+// Past the first tree search's budget, `exact` on a generated `||` mission
+// (minmax, no time limit: deterministic) proves its plan by the cap under
+// its cost, and the plan it returns is one the bisection read off an
+// integral cover, or the incumbent, never cheaper than that proof allows.
+TEST_CASE("colgen: exact proves a parallel minmax mission by the cap under the known cost") {
+  mission::Mission m(bench::generate({"parallel", 4, 18, 1}));
+  const schedule::Problem p = schedule::bind(m, mission::CostKind::Minmax, mission::DotSemantics::Completion);
+  auto exact = pipeline::make_planner("exact");
+  REQUIRE(exact);
+  const schedule::SolveResult r = exact->solve(p, {}, {});
+  REQUIRE(r.plan);
+  INFO(r.plan->stats.dump());
+  CHECK(r.status == schedule::Status::Optimal);
+  CHECK(r.plan->stats.value("proved_by", "") == "cg");
+  CHECK(r.plan->stats.value("cg_cap_final", "") == "proven");
+  CHECK(r.lower_bound >= r.plan->cost - 1e-9 * r.plan->cost);
+  // The bound is a cap proven without a cover: strictly below the cost.
+  CHECK(r.plan->stats.value("cg_bound", 0.0) < r.plan->cost);
+  // Cross-check: the greedy plan costs no less.
+  auto greedy = pipeline::make_planner("greedy");
+  const schedule::SolveResult g = greedy->solve(p, {}, {});
+  REQUIRE(g.plan);
+  CHECK(g.plan->cost >= r.plan->cost);
 }
