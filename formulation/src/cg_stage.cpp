@@ -1,10 +1,31 @@
 #include "cg_stage.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "spaplan/colgen/route_bound.hpp"
+#include "spaplan/schedule/verify.hpp"
 
 namespace spaplan::formulation {
+
+namespace {
+
+// The timing's precondition, checked rather than assumed of the cover: each
+// atom once, on a vehicle that may fly it, and the atoms one resolution of
+// the term's `+`.
+bool covers_a_selection(const schedule::Problem& p, const schedule::Assignment& a) {
+  std::vector<bool> selected(static_cast<std::size_t>(p.atom_count()), false);
+  for (std::size_t v = 0; v < a.sequences.size(); ++v)
+    for (const schedule::Step& st : a.sequences[v]) {
+      if (st.atom < 0 || st.atom >= p.atom_count() || selected[static_cast<std::size_t>(st.atom)]) return false;
+      const auto& may = p.atoms[static_cast<std::size_t>(st.atom)].vehicles;
+      if (std::find(may.begin(), may.end(), static_cast<int>(v)) == may.end()) return false;
+      selected[static_cast<std::size_t>(st.atom)] = true;
+    }
+  return schedule::selection_errors(p, selected).empty();
+}
+
+}  // namespace
 
 std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& best,
                                std::optional<schedule::Timing>& timing, const schedule::Termination& work,
@@ -21,7 +42,7 @@ std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedul
   // An integral cover of a cap's master is a candidate plan: the timing
   // judges it, and it replaces the incumbent when it is a cheaper plan.
   stats["cg_plan_cost"] = nullptr;
-  if (r.plan) {
+  if (r.plan && covers_a_selection(p, *r.plan)) {
     schedule::Timing t = schedule::earliest_timing(p, *r.plan);
     if (t.feasible && !t.truncated) {
       stats["cg_plan_cost"] = t.cost;
