@@ -67,23 +67,13 @@ schedule::PlannerSpecs BnbPlanner::specs() const {
   cgb.help =
       "first compute the column-generation bound (seeded with the greedy plan; a quarter of the time left) and stop "
       "once a plan meets it";
-  schedule::OptionSpec ng;
-  ng.name = "cg_ng";
-  ng.flag = "--cg-ng";
-  ng.type = schedule::OptionType::Int;
-  ng.min = 1;
-  ng.max = 31;
-  ng.default_text = std::to_string(colgen::RouteBoundOptions{}.ng_size);
-  ng.help =
-      "with --cg-bound: the ng-neighbourhood size of its pricing (the atom included; 31: elementary up to 31 atoms)";
-  schedule::OptionSpec cuts;
-  cuts.name = "cg_cuts";
-  cuts.flag = "--cg-cuts";
-  cuts.type = schedule::OptionType::Int;
-  cuts.min = 0;
-  cuts.max = 64;
-  cuts.default_text = std::to_string(colgen::RouteBoundOptions{}.max_cuts);
-  cuts.help = "with --cg-bound, minmax: at most this many subset-row cuts in its bisection over caps (0: none)";
+  const colgen::RouteBoundOptions cg_defaults;
+  const schedule::OptionSpec ng{
+      "cg_ng", "--cg-ng", schedule::OptionType::Int, {}, 1.0, 31.0, std::to_string(cg_defaults.ng_size),
+      "with --cg-bound: the ng-neighbourhood size of its pricing (the atom included; 31: elementary up to 31 atoms)"};
+  const schedule::OptionSpec cuts{
+      "cg_cuts", "--cg-cuts", schedule::OptionType::Int, {}, 0.0, 64.0, std::to_string(cg_defaults.max_cuts),
+      "with --cg-bound, minmax: at most this many subset-row cuts in its bisection over caps (0: none)"};
   s.options = {dom, cgb, ng, cuts};
   s.stats = detail::search_stat_specs();
   for (auto& c : colgen::stat_specs()) s.stats.push_back(std::move(c));
