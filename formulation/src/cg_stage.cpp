@@ -18,8 +18,8 @@ bool covers_a_selection(const schedule::Problem& p, const schedule::Assignment& 
   for (std::size_t v = 0; v < a.sequences.size(); ++v)
     for (const schedule::Step& st : a.sequences[v]) {
       if (st.atom < 0 || st.atom >= p.atom_count() || selected[static_cast<std::size_t>(st.atom)]) return false;
-      const auto& may = p.atoms[static_cast<std::size_t>(st.atom)].vehicles;
-      if (std::find(may.begin(), may.end(), static_cast<int>(v)) == may.end()) return false;
+      const auto& may = p.atoms[static_cast<std::size_t>(st.atom)].vehicles;  // sorted
+      if (!std::binary_search(may.begin(), may.end(), static_cast<int>(v))) return false;
       selected[static_cast<std::size_t>(st.atom)] = true;
     }
   return schedule::selection_errors(p, selected).empty();

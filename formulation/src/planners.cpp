@@ -246,7 +246,6 @@ Incumbent first_search(const schedule::Problem& p, const schedule::Termination& 
 
 }  // namespace
 
-
 SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::SolveOptions& o,
                                 const schedule::Termination& stop) {
   const RefineRequest req = refine_request(o);
@@ -311,7 +310,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
     }
     const Status st = external_stop(inc.status) ? inc.status : Status::NodeLimit;
     std::string note = completion ? "" : "exact: the MILP does not apply under assignment semantics; the best plan "
-                                         "of the tree search and lns is returned";
+                                         "of the stages before it is returned";
     const double lb0 = cg ? std::max(inc.lower_bound, std::min(*cg, inc.timing->cost)) : inc.lower_bound;
     return answer(*inc.best, *inc.timing, st, lb0, "none", note);
   }
