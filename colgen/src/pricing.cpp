@@ -21,7 +21,6 @@ struct Label {
   double dual = 0;        // minus the atoms' prices so far
   Clock clock;            // its end and its cost (for a cap)
   int parent = -1;
-  bool alive = true;
 };
 
 // What dominance compares, kept in the node's bucket (contiguous: the scans
@@ -60,6 +59,70 @@ bool dominates(const Key& E, const Key& L, double w, bool waits, bool cap, const
     return false;
   return !cap || (E.t <= L.t && E.m <= L.m);
 }
+
+// One node's kept labels in runs by cost. A label is dominated only by
+// one no costlier (dominance needs E.cost <= L.cost: penalties are >= 0),
+// and the offers of a layer are settled cheapest first, so a kept label is
+// never dominated by a later one of its layer (up to ties, which stay) nor
+// by one of a later layer (more visits): nothing kept is ever removed.
+// Visits and memory, packed, screen most pairs before the full key is read
+// (the scans are most of the pricing's time).
+struct Bucket {
+  std::vector<double> cost;        // ascending over [0, old) and over [old, size)
+  std::vector<std::int32_t> visits;
+  std::vector<std::uint32_t> mem;
+  std::vector<Key> key;
+  std::size_t old = 0;  // the earlier layers' run
+  // Whether a label in [from, to) dominates k: eight at a time, the screen
+  // (visits and memory no more than k's) without branches.
+  template <class Dom>
+  bool any(std::size_t from, std::size_t to, const Key& k, Dom dom) const {
+    const std::int32_t kv = k.visits;
+    const std::uint32_t km = ~k.mem;
+    std::size_t q = from;
+    for (; q + 8 <= to; q += 8) {
+      unsigned hit = 0;
+      for (unsigned r = 0; r < 8; ++r)
+        hit |= static_cast<unsigned>((visits[q + r] <= kv) & ((mem[q + r] & km) == 0)) << r;
+      for (; hit != 0; hit &= hit - 1)
+        if (dom(key[q + static_cast<std::size_t>(__builtin_ctz(hit))], k)) return true;
+    }
+    for (; q < to; ++q)
+      if (visits[q] <= kv && (mem[q] & km) == 0 && dom(key[q], k)) return true;
+    return false;
+  }
+  // Whether a kept label dominates k, k no cheaper than this layer's run.
+  template <class Dom>
+  bool dominated(const Key& k, Dom dom) const {
+    const auto hi = std::upper_bound(cost.begin(), cost.begin() + static_cast<std::ptrdiff_t>(old), k.cost);
+    return any(0, static_cast<std::size_t>(hi - cost.begin()), k, dom) || any(old, key.size(), k, dom);
+  }
+  void append(const Key& k) {
+    cost.push_back(k.cost);
+    visits.push_back(k.visits);
+    mem.push_back(k.mem);
+    key.push_back(k);
+  }
+  // The layer's run merged into the earlier ones (ties: earlier first).
+  void merge() {
+    const std::size_t m = key.size();
+    if (old == 0 || old == m) {
+      old = m;
+      return;
+    }
+    Bucket out;
+    out.cost.reserve(m);
+    out.visits.reserve(m);
+    out.mem.reserve(m);
+    out.key.reserve(m);
+    for (std::size_t i = 0, j = old; i < old || j < m;) {
+      const std::size_t q = j == m || (i < old && !(cost[j] < cost[i])) ? i++ : j++;
+      out.append(key[q]);
+    }
+    out.old = m;
+    *this = std::move(out);
+  }
+};
 
 int ng_pos(const std::vector<int>& set, int atom) {
   for (std::size_t i = 0; i < set.size(); ++i)
@@ -160,18 +223,44 @@ Budgeted budgeted(const VehicleGraph& g, const std::vector<double>& nv, double l
   return b;
 }
 
-// The ng memory after a step from a label over na (memory `mem`) to an atom
-// with neighbourhood nb: what the label remembers (its own atom, bit 0,
-// included: else a -> b -> a would pass) that nb holds, plus nb's atom.
-std::uint32_t ng_step(const std::vector<int>& na, const std::vector<int>& nb, std::uint32_t mem) {
-  std::uint32_t out = 1U;
-  for (std::size_t i = 0; i < na.size(); ++i)
-    if ((mem >> i) & 1U) {
-      const int p = ng_pos(nb, na[i]);
+// The ng memory across each step i -> k of one graph (nodes), tabled once
+// per pricing: where k's atom sits in the ng set of i's (-1: not there),
+// and where each atom of i's set sits in k's (0 or less: forgotten).
+struct NgSteps {
+  std::size_t n = 0, width = 0;
+  std::vector<std::int8_t> pos;  // n * n
+  std::vector<std::int8_t> map;  // (i * n + k) * width + bit
+  NgSteps(const VehicleGraph& g, const NgSets& ng) : n(static_cast<std::size_t>(g.n())) {
+    for (const auto& set : ng) width = std::max(width, set.size());
+    pos.assign(n * n, -1);
+    map.assign(n * n * width, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto& na = ng[g.nodes[i].atom];
+        const auto& nb = ng[g.nodes[k].atom];
+        pos[i * n + k] = static_cast<std::int8_t>(ng_pos(na, g.nodes[k].atom));
+        for (std::size_t t = 0; t < na.size(); ++t)
+          map[(i * n + k) * width + t] = static_cast<std::int8_t>(ng_pos(nb, na[t]));
+      }
+  }
+  // Whether the step i -> k revisits an atom the memory holds.
+  bool blocked(int i, int k, std::uint32_t mem) const {
+    const int p = pos[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(k)];
+    return p >= 0 && ((mem >> p) & 1U);
+  }
+  // The memory after the step: what the label remembers (its own atom, bit
+  // 0, included: else a -> b -> a would pass) that k's set holds, plus k's
+  // atom.
+  std::uint32_t step(int i, int k, std::uint32_t mem) const {
+    const std::int8_t* m = &map[(static_cast<std::size_t>(i) * n + static_cast<std::size_t>(k)) * width];
+    std::uint32_t out = 1U;
+    for (; mem != 0; mem &= mem - 1) {
+      const int p = m[__builtin_ctz(mem)];
       if (p > 0) out |= 1U << p;
     }
-  return out;
-}
+    return out;
+  }
+};
 
 std::vector<int> path_of(const std::vector<Label>& all, int i) {
   std::vector<int> nodes;
@@ -236,80 +325,94 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     if (found.size() > keep) found.pop_back();
   };
 
+  const NgSteps steps(g, ng);
   std::vector<Label> all;
-  std::vector<std::vector<Key>> bucket(n);
+  std::vector<Bucket> bucket(n);
   std::vector<int> layer, next;
+  std::vector<Label> offers;  // one node's offers of a layer, past the pruning
   const bool capped = cap.has_value();
-  auto offer = [&](Label L) -> bool {
+  // Pruned: no completion of it gets below the threshold (its cost is at
+  // least its end, which grows by at least the walk's legs and durations).
+  auto pruned = [&](const Label& L) {
     if (L.clock.cost > limit) return true;  // over the cap: no route through it is allowed
-    // Pruned: no completion of it gets below the threshold (its cost is at
-    // least its end, which grows by at least the walk's legs and durations).
     double rest = h.at(K - L.visits, L.node);
     if (tb.dt > 0) rest = std::max(rest, tb.at(limit - L.clock.t, L.node));
     if (L.dual + w * L.clock.t + rest >= threshold()) {
       best = std::min(best, L.cost);
       return true;
     }
+    return false;
+  };
+  auto offer = [&](const Label& L) {
+    if (pruned(L)) return;
     // Offered past the pruning: the step into it may lie on a route below
     // the threshold (whether or not a label at its node dominates it).
     if (reach)
       reach->arcs[static_cast<std::size_t>(L.parent < 0 ? 0 : all[L.parent].node + 1) * n + L.node] = 1;
-    auto& b = bucket[L.node];
-    const int idx = static_cast<int>(all.size());
-    const Key k = key_of(L, idx);
-    for (const Key& e : b)
-      if (dominates(e, k, w, g.waits, capped, d.mu)) return true;
-    // The labels L dominates leave the bucket and die.
-    std::size_t keep_n = 0;
-    for (std::size_t q = 0; q < b.size(); ++q) {
-      if (dominates(k, b[q], w, g.waits, capped, d.mu))
-        all[b[q].idx].alive = false;
-      else
-        b[keep_n++] = b[q];
+    offers.push_back(L);
+  };
+  // A node's offers, cheapest first (ties in the order offered): each kept
+  // unless a kept label dominates it or the threshold has fallen past it.
+  auto settle = [&](int node) -> bool {
+    std::stable_sort(offers.begin(), offers.end(), [](const Label& x, const Label& y) { return x.cost < y.cost; });
+    Bucket& b = bucket[node];
+    auto dom = [&](const Key& e, const Key& l) { return dominates(e, l, w, g.waits, capped, d.mu); };
+    bool go = true;
+    for (const Label& L : offers) {
+      if (pruned(L)) continue;
+      const int idx = static_cast<int>(all.size());
+      const Key k = key_of(L, idx);
+      if (b.dominated(k, dom)) continue;
+      b.append(k);
+      all.push_back(L);
+      next.push_back(idx);
+      // Kept, and never removed: a route through its atom is listed.
+      if (reach) reach->atoms[static_cast<std::size_t>(g.nodes[L.node].atom)] = 1;
+      note(L.cost, idx);
+      if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
+        out.stopped = true;
+        go = false;
+        break;
+      }
+      if (static_cast<long long>(all.size()) > o.max_labels) {
+        go = false;
+        break;
+      }
     }
-    b.resize(keep_n);
-    all.push_back(L);
-    b.push_back(k);
-    next.push_back(idx);
-    // Kept (if dominated later, by a label at the same node: same atom).
-    if (reach) reach->atoms[static_cast<std::size_t>(g.nodes[L.node].atom)] = 1;
-    note(L.cost, idx);
-    if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
-      out.stopped = true;
-      return false;
-    }
-    return static_cast<long long>(all.size()) <= o.max_labels;
+    b.merge();
+    offers.clear();
+    return go;
   };
   bool ok = true;
   // Penalties only add to a route's reduced cost: the walk relaxation
   // (without them) still bounds every completion.
   const bool cuts = !d.cut_mask.empty();
   auto label = [&](int j, int visits, std::uint32_t mem, std::uint64_t sr, double dual, Clock c, int parent) {
-    return Label{j, visits, mem, sr, w * c.cost + dual, dual, c, parent, true};
+    return Label{j, visits, mem, sr, w * c.cost + dual, dual, c, parent};
   };
   for (int j = 0; j < n && ok; ++j) {
     const int a = g.nodes[j].atom;
-    ok = offer(label(j, 1, 1U, cuts ? d.cut_mask[a] : 0, -d.pi[a], first_step(g, j), -1));
+    offer(label(j, 1, 1U, cuts ? d.cut_mask[a] : 0, -d.pi[a], first_step(g, j), -1));
+    ok = settle(j);
   }
+  // Layer by layer (the labels of one more visit), node by node: a node's
+  // offers are settled together.
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
-    for (std::size_t q = 0; q < layer.size() && ok; ++q) {
-      const int li = layer[q];
-      if (!all[li].alive) continue;
-      const Label from = all[li];
-      const auto& na = ng[g.nodes[from.node].atom];
-      for (int k = 0; k < n && ok; ++k) {
-        const int b = g.nodes[k].atom;
-        const int pos = ng_pos(na, b);
-        if (pos >= 0 && ((from.mem >> pos) & 1U)) continue;
-        const std::uint32_t mem = ng_step(na, ng[b], from.mem);
-        // A cut odd before the step and holding b: a second visit, paid.
-        const std::uint64_t cm = cuts ? d.cut_mask[b] : 0;
+    for (int k = 0; k < n && ok; ++k) {
+      const int b = g.nodes[k].atom;
+      // A cut odd before the step and holding b: a second visit, paid.
+      const std::uint64_t cm = cuts ? d.cut_mask[b] : 0;
+      for (const int li : layer) {
+        const Label& from = all[static_cast<std::size_t>(li)];
+        if (steps.blocked(from.node, k, from.mem)) continue;
+        const std::uint32_t mem = steps.step(from.node, k, from.mem);
         const double pay = (from.sr & cm) == 0 ? 0.0 : penalty(d.mu, from.sr & cm);
-        ok = offer(label(k, from.visits + 1, mem, from.sr ^ cm, from.dual - d.pi[b] + pay,
-                         next_step(g, from.clock, from.node, k), li));
+        offer(label(k, from.visits + 1, mem, from.sr ^ cm, from.dual - d.pi[b] + pay,
+                    next_step(g, from.clock, from.node, k), li));
       }
+      ok = settle(k);
     }
   }
   out.labels = static_cast<long long>(all.size());

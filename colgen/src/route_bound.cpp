@@ -70,6 +70,14 @@ struct Context {
   FixingBasis basis = {};  // run(): the best round so far (graphs and ng set by keep_basis)
 };
 
+// Past the options' soft deadline a run goes on only while its bound is
+// within soft_gap of the known cost: there a proof may be near.
+bool soft_stop(const Context& c, double bound) {
+  if (!c.o.soft || !c.o.soft->should_stop(-1)) return false;
+  const std::optional<double>& U = c.o.upper_bound;
+  return !(U && std::isfinite(bound) && *U - bound <= c.o.soft_gap * std::max(1.0, std::abs(*U)));
+}
+
 // Every vehicle's pricing at `at`'s duals, and their Lagrangian bound.
 struct Priced {
   bool stopped = false;  // the termination fired: no bound
@@ -330,6 +338,10 @@ struct Bisection {
 bool bisect_steps(Context& c, Bisection& b, int steps, bool cuts, std::string& note) {
   double stride = (b.hi - b.lo) / 64;
   for (int s = 0; s < steps && b.hi - b.lo > 1e-4 * std::max(1.0, b.hi); ++s) {
+    if (soft_stop(c, b.lo)) {
+      note = "time_limit";
+      return false;
+    }
     const double T = stride > 0 ? std::min(b.lo + stride, 0.5 * (b.lo + b.hi)) : 0.5 * (b.lo + b.hi);
     const Cap d = decide(c, T, cuts, note, b.stab);
     if (d == Cap::Stopped) return false;
@@ -363,6 +375,11 @@ double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
     const double T = b.known - 0.5e-9 * std::max(1.0, std::abs(b.known));
     // (A cover at a lower cap would cover at T too: more routes fit.)
     if (!(b.covered > T && T > b.lo && std::isfinite(T) && T < tried)) return Cap::Stopped;
+    if (soft_stop(c, b.lo)) {
+      c.r.cap_final = "stopped";
+      note = "time_limit";
+      return Cap::Stopped;
+    }
     tried = T;
     const Cap d = decide(c, T, cuts, note, b.stab);
     c.r.cap_final = d == Cap::Proven ? "proven" : d == Cap::Covered ? "covered" : "stopped";
@@ -401,6 +418,11 @@ void run(Context& c, double& best) {
   r.converged = false;
   Stab s;  // this phase's master: its own centre
   for (int it = 0; it < c.o.max_iterations; ++it) {
+    if (soft_stop(c, best)) {
+      r.status = "time_limit";
+      r.message = "stopped at the soft deadline, the bound not within soft_gap of the known cost";
+      break;
+    }
     Round rd = round(c, std::nullopt, s);
     r.lp_value = rd.lp;
     // Every completed pricing's bound counts, even in a round cut short.
@@ -479,7 +501,7 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
     // Under a time limit, also at most half of the time left (the rest is
     // the bisection's); without one only the label budget (deterministic).
     const std::optional<double> left = stop.time_left();
-    const schedule::Termination share = left ? stop | schedule::Termination::time_limit(0.5 * *left) : stop;
+    const schedule::Termination share = left ? stop | schedule::Termination::time_limit(stop.elapsed() + 0.5 * *left) : stop;
     Context ch{g, ng, o, share, lp, r,
                std::min(o.max_total_labels, r.labels + kHeadsLabels * std::max(r.labels, 100000LL))};
     run(ch, best);

@@ -32,8 +32,16 @@ std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedul
                                nlohmann::json& stats, CgFixing& fixing) {
   const auto t0 = std::chrono::steady_clock::now();
   schedule::Termination stop = work;
-  if (auto left = work.time_left()) stop = work | schedule::Termination::time_limit(work.elapsed() + *left * kCgShare);
   colgen::RouteBoundOptions o;
+  if (auto left = work.time_left()) {
+    const auto at = [&](double share) { return work | schedule::Termination::time_limit(work.elapsed() + *left * share); };
+    stop = at(kCgShare);
+    if (*left >= kCgNearSeconds && best && timing) {
+      o.soft = stop;
+      o.soft_gap = kCgNearGap;
+      stop = at(kCgNearShare);
+    }
+  }
   o.initial = best;
   if (best && timing) o.upper_bound = timing->cost;
   fixing.bound = colgen::route_bound(p, o, stop);

@@ -14,8 +14,16 @@
 
 namespace spaplan::formulation {
 
-// Its share of the time left, when there is a time limit.
+// Its share of the time left, when there is a time limit. With at least
+// kCgNearSeconds left it may go on to kCgNearShare while its bound is
+// within kCgNearGap of the incumbent's cost: there a proof may be near,
+// which the later stages rarely bring past the tree search's frontier,
+// and the bisection's integral covers are plans (parallel 2 x 26 minmax:
+// proved with 25 s, not with 15; docs/results.md).
 inline constexpr double kCgShare = 0.25;
+inline constexpr double kCgNearShare = 0.5;
+inline constexpr double kCgNearGap = 0.05;
+inline constexpr double kCgNearSeconds = 30;
 
 // What reduced-cost fixing needs of the stage (docs/algorithms.md,
 // "Reduced-cost fixing"); and its outcome: pairs and steps that no plan

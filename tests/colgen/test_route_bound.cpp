@@ -3,6 +3,7 @@
 // stopped.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 
 #include "spaplan/bench/generator.hpp"
@@ -99,6 +100,32 @@ TEST_CASE("colgen: stopped runs report a valid bound or none") {
   if (r1.valid) CHECK(r1.bound <= full.bound + 1e-9 * full.bound);
   INFO("root " << root << " cg " << full.bound << " iterations " << full.iterations << " " << full.status);
   CHECK(full.bound >= root - 1e-6 * root);
+}
+
+// The soft deadline (exact's CG stage): once it has fired, a run without a
+// bound within soft_gap of the known cost starts no round; one that never
+// fires changes nothing.
+TEST_CASE("colgen: past the soft deadline only a bound near the known cost goes on") {
+  auto f = testing::parallel_points(3, 9, 7, mission::CostKind::Minmax);
+  const auto plain = colgen::route_bound(f.problem);
+  REQUIRE(plain.valid);
+  std::atomic<bool> fired{true}, quiet{false};
+  colgen::RouteBoundOptions o;
+  o.upper_bound = 1.2 * plain.bound;
+  o.soft_gap = 0.05;
+  o.soft = schedule::Termination::flag(&fired);
+  const auto stopped = colgen::route_bound(f.problem, o);
+  CHECK_FALSE(stopped.valid);
+  CHECK(stopped.iterations == 0);
+  CHECK(stopped.status == "time_limit");
+  o.soft = schedule::Termination::flag(&quiet);
+  colgen::RouteBoundOptions same;
+  same.upper_bound = o.upper_bound;
+  const auto a = colgen::route_bound(f.problem, o), b = colgen::route_bound(f.problem, same);
+  REQUIRE(a.valid);
+  CHECK(a.bound == b.bound);
+  CHECK(a.iterations == b.iterations);
+  CHECK(a.cap_rounds == b.cap_rounds);
 }
 
 TEST_CASE("colgen: start states count as the tree search's do") {

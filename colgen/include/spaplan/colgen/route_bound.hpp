@@ -71,6 +71,12 @@ struct RouteBoundOptions {
   // Adjust alpha every round from the subgradient's direction (Pessoa et
   // al. 2018), starting from the value above; false: fixed.
   bool smoothing_auto = false;
+  // A deadline before the run's own (its Termination's): past it no round
+  // or cap starts unless the best bound is within soft_gap (relative) of
+  // upper_bound, where a proof may be near (exact's CG stage). None: the
+  // Termination alone.
+  std::optional<schedule::Termination> soft;
+  double soft_gap = 0.05;
 };
 
 namespace detail {
