@@ -36,6 +36,7 @@ schedule::SolveResult BnbPlanner::solve(const schedule::Problem& p, const schedu
     // Seeded with the greedy dive's plan: its routes and, for minmax, its
     // cost as the cap bisection's upper end.
     colgen::RouteBoundOptions ro;
+    ro.fixing_basis = false;  // no reduced-cost fixing here: no copy of the graphs
     if (auto n = o.values.get_int("cg_ng")) ro.ng_size = static_cast<int>(*n);
     if (auto n = o.values.get_int("cg_cuts")) ro.max_cuts = static_cast<int>(*n);
     if (auto a = o.values.get_double("cg_smoothing")) ro.smoothing = *a;

@@ -262,6 +262,29 @@ struct NgSteps {
   }
 };
 
+// Columns below sigma (the LP's price of v's convexity row) improve the
+// master; the best `keep` are kept, and once that many are in hand the
+// pruning threshold is the worst of them. `best`: the least reduced cost
+// seen (routes and pruned labels' own routes).
+struct Found {
+  double below = 0;  // sigma - eps
+  std::size_t keep = 1;
+  std::vector<std::pair<double, int>> list;  // (reduced cost, label), best first
+  double best = 0;
+  double threshold() const {
+    double t = below;
+    if (list.size() >= keep) t = std::min(t, list.back().first);
+    return std::min(t, best);
+  }
+  void note(double c, int idx) {
+    best = std::min(best, c);
+    if (!(c < below)) return;
+    if (list.size() >= keep && !(c < list.back().first)) return;
+    list.insert(std::upper_bound(list.begin(), list.end(), std::make_pair(c, idx)), {c, idx});
+    if (list.size() > keep) list.pop_back();
+  }
+};
+
 std::vector<int> path_of(const std::vector<Label>& all, int i) {
   std::vector<int> nodes;
   for (; i >= 0; i = all[i].parent) nodes.push_back(all[i].node);
@@ -297,33 +320,15 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   double walk = empty;
   for (int j = 0; j < n; ++j) walk = std::min(walk, sv[j] + h.at(K - 1, j));
 
-  // Columns below sigma (the LP's price of v's convexity row) improve the
-  // master; the best `keep` are kept, and once that many are in hand the
-  // pruning threshold is the worst of them.
   // Clp's dual feasibility tolerance is 1e-7: columns in the master may
   // price that far below sigma.
   // (Relative to the objective, not to sigma: degenerate duals can move
   // large amounts between sigma and the atoms' prices.)
   const double eps = 1e-7 + 1e-10 * std::abs(d.objective);
-  const std::size_t keep = static_cast<std::size_t>(std::max(1, o.columns_per_round));
-  std::vector<std::pair<double, int>> found;  // (reduced cost, label), best first
-  double best = empty;
-  auto threshold = [&] {
-    // The fixing pass: one threshold throughout, so that a label is
-    // dropped only when no completion of it gets below it.
-    if (reach) return reach->threshold;
-    double t = sigma - eps;
-    if (found.size() >= keep) t = std::min(t, found.back().first);
-    return std::min(t, best);
-  };
-  auto note = [&](double c, int idx) {
-    best = std::min(best, c);
-    if (!(c < sigma - eps)) return;
-    if (found.size() >= keep && !(c < found.back().first)) return;
-    auto at = std::upper_bound(found.begin(), found.end(), std::make_pair(c, idx));
-    found.insert(at, {c, idx});
-    if (found.size() > keep) found.pop_back();
-  };
+  Found f{sigma - eps, static_cast<std::size_t>(std::max(1, o.columns_per_round)), {}, empty};
+  // The fixing pass: one threshold throughout, so that a label is dropped
+  // only when no completion of it gets below it.
+  auto threshold = [&] { return reach ? reach->threshold : f.threshold(); };
 
   const NgSteps steps(g, ng);
   std::vector<Label> all;
@@ -338,7 +343,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     double rest = h.at(K - L.visits, L.node);
     if (tb.dt > 0) rest = std::max(rest, tb.at(limit - L.clock.t, L.node));
     if (L.dual + w * L.clock.t + rest >= threshold()) {
-      best = std::min(best, L.cost);
+      f.best = std::min(f.best, L.cost);
       return true;
     }
     return false;
@@ -368,7 +373,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       next.push_back(idx);
       // Kept, and never removed: a route through its atom is listed.
       if (reach) reach->atoms[static_cast<std::size_t>(g.nodes[L.node].atom)] = 1;
-      note(L.cost, idx);
+      f.note(L.cost, idx);
       if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
         out.stopped = true;
         go = false;
@@ -421,9 +426,9 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   // Exact: every route was listed, or extends a dominated label, or was
   // pruned at a threshold never below min(best, sigma - eps) (the threshold
   // only falls); otherwise the walk relaxation bounds them all.
-  out.min_reduced = ok ? std::min(best, sigma - eps) : walk;
+  out.min_reduced = ok ? std::min(f.best, sigma - eps) : walk;
   if (ok) out.min_reduced = std::min(out.min_reduced, empty);
-  for (const auto& [c, idx] : found) {
+  for (const auto& [c, idx] : f.list) {
     if (idx < 0) continue;
     Column col;
     col.vehicle = v;

@@ -403,7 +403,7 @@ double bisect(Context& c, double lo, double hi, int steps, std::string& note) {
 // The phase's best round, with the graphs it was priced on, for
 // reduced-cost fixing (fixing.cpp): the better of the phases' is kept.
 void keep_basis(Context& c, RouteBoundResult& r) {
-  if (!std::isfinite(c.basis.L) || (r.basis && !(c.basis.L > r.basis->L))) return;
+  if (!c.o.fixing_basis || !std::isfinite(c.basis.L) || (r.basis && !(c.basis.L > r.basis->L))) return;
   auto b = std::make_shared<FixingBasis>(c.basis);
   b->g = c.g;
   b->ng = c.ng;

@@ -77,6 +77,9 @@ struct RouteBoundOptions {
   // Termination alone.
   std::optional<schedule::Termination> soft;
   double soft_gap = 0.05;
+  // Keep RouteBoundResult::basis for reduced-cost fixing (a copy of every
+  // vehicle's leg table: about 20 MB at 16 x 400); false: none.
+  bool fixing_basis = true;
 };
 
 namespace detail {
