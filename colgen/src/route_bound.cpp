@@ -501,7 +501,8 @@ RouteBoundResult route_bound(const schedule::Problem& p, const RouteBoundOptions
     // Under a time limit, also at most half of the time left (the rest is
     // the bisection's); without one only the label budget (deterministic).
     const std::optional<double> left = stop.time_left();
-    const schedule::Termination share = left ? stop | schedule::Termination::time_limit(stop.elapsed() + 0.5 * *left) : stop;
+    const schedule::Termination share =
+        left ? stop | schedule::Termination::time_limit(stop.elapsed() + 0.5 * *left) : stop;
     Context ch{g, ng, o, share, lp, r,
                std::min(o.max_total_labels, r.labels + kHeadsLabels * std::max(r.labels, 100000LL))};
     run(ch, best);

@@ -34,7 +34,9 @@ std::optional<double> cg_stage(const schedule::Problem& p, std::optional<schedul
   schedule::Termination stop = work;
   colgen::RouteBoundOptions o;
   if (auto left = work.time_left()) {
-    const auto at = [&](double share) { return work | schedule::Termination::time_limit(work.elapsed() + *left * share); };
+    const auto at = [&](double share) {
+      return work | schedule::Termination::time_limit(work.elapsed() + *left * share);
+    };
     stop = at(kCgShare);
     if (*left >= kCgNearSeconds && best && timing) {
       o.soft = stop;

@@ -18,8 +18,9 @@ namespace spaplan::formulation {
 // kCgNearSeconds left it may go on to kCgNearShare while its bound is
 // within kCgNearGap of the incumbent's cost: there a proof may be near,
 // which the later stages rarely bring past the tree search's frontier,
-// and the bisection's integral covers are plans (parallel 2 x 26 minmax:
-// proved with 25 s, not with 15; docs/results.md).
+// and the bisection's integral covers are plans (parallel 2 x 26 minmax
+// needs about 14 s of CG on an idle core, at the edge of a minute's
+// quarter: under load the quarter ended at 2.6%; docs/results.md).
 inline constexpr double kCgShare = 0.25;
 inline constexpr double kCgNearShare = 0.5;
 inline constexpr double kCgNearGap = 0.05;

@@ -27,7 +27,7 @@ inline constexpr long long kLnsRounds = 2000;
 // time buys, so lns takes this share instead. (With more time they do:
 // with half of a minute for lns, `chain` 4 x 24 lost its proof at 55 s.)
 // 0.75 against 0.5 on the 48 instances of docs/results.md: within 1% at
-// 10 s on 47 against 41, within 2% at 1 s on 43 against 38.
+// 10 s on 47 against 41, within 2% at 1 s on 34 against 30.
 inline constexpr double kFarGap = 0.1;
 inline constexpr double kShortSeconds = 30;
 inline constexpr double kLnsFarShare = 0.75;
