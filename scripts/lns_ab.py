@@ -7,12 +7,13 @@ import sys
 
 # Best known minmax costs of the 16 instances of issue 14 (instance seed 5),
 # docs/results.md, "Good plans fast" (session 8 of 2026-12-21: chain 4 x 24
-# moved from 1197.0 to 1177.6).
+# moved from 1197.0 to 1177.6; session 10, from 10-minute runs: chain 4 x 60
+# 4549.2 and sync 8 x 24 876.7, both proved optimal, sync 8 x 60 2327.3).
 BEST_KNOWN = {
     "parallel-v4-t24-s5": 847.9, "parallel-v4-t60-s5": 1829.4, "parallel-v8-t24-s5": 528.5,
-    "parallel-v8-t60-s5": 870.8, "chain-v4-t24-s5": 1177.6, "chain-v4-t60-s5": 4613.7,
+    "parallel-v8-t60-s5": 870.8, "chain-v4-t24-s5": 1177.6, "chain-v4-t60-s5": 4549.2,
     "chain-v8-t24-s5": 509.8, "chain-v8-t60-s5": 3136.9, "sync-v4-t24-s5": 2209.8,
-    "sync-v4-t60-s5": 4388.5, "sync-v8-t24-s5": 889.3, "sync-v8-t60-s5": 2348.5,
+    "sync-v4-t60-s5": 4388.5, "sync-v8-t24-s5": 876.7, "sync-v8-t60-s5": 2327.3,
     "mixed-v4-t24-s5": 1493.5, "mixed-v4-t60-s5": 2859.8, "mixed-v8-t24-s5": 770.4,
     "mixed-v8-t60-s5": 824.7,
 }
