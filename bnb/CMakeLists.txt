@@ -6,6 +6,7 @@ spaplan_add_library(bnb
   src/engine_moves.cpp
   src/engine_joint.cpp
   src/engine_bounds.cpp
+  src/engine_chain.cpp
   src/engine_search.cpp
   src/planner_util.cpp
   src/greedy_planner.cpp

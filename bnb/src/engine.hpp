@@ -254,6 +254,18 @@ class Engine {
   void end_joint();
   double node_bound();
 
+  // ----------------------------------------- synchronized chains (S)
+  // engine_chain.cpp; docs/algorithms.md ("Synchronized chains").
+  void chain_tables();
+  double chain_span(int n) const;
+  void chain_init(int n, std::vector<int>& out) const;
+  void chain_anchored(int n, std::vector<char>& out) const;
+  double chain_via(int k);
+  double chain_reach(int k0, int next, bool through);
+  double chain_bound();
+  bool chain_augment(int i, int sources, double t);
+  double chain_bottleneck(int sinks, int sources, int need);
+
   // --------------------------------------------------------------- search
   bool generate(int depth, bool canonical);
   void gen_joint(int s, int depth, double floor, double sumc, double maxc);
@@ -313,6 +325,24 @@ class Engine {
   // visibility): false for Dubins legs, which break the triangle inequality.
   bool metric_ = true;
   std::vector<std::vector<double>> reach_;  // like table_, shortest paths through task options
+  // The blocks of the root's `S` chain (empty: the bound does not apply):
+  // the initial atoms every selection has, the least time from the block's
+  // common start to its last end, the sum of those atoms' least durations,
+  // and by vehicle and initial atom of the next block the least duration
+  // plus leg from one of this block's objectives.
+  struct ChainSeg {
+    int node = -1;
+    std::vector<int> init;
+    std::vector<std::vector<int>> init_objs;  // by initial atom x vehicle: its objectives
+    double span = 0;
+    double sumd = 0;
+    std::vector<double> via;
+  };
+  std::vector<ChainSeg> chain_;
+  std::vector<double> chain_start_;  // T_k - T_1 at least, summed from the steps between blocks (k >= 1)
+  std::vector<double> chain_cost_, chain_vals_;  // scratch of the bottleneck matchings
+  std::vector<int> chain_owner_;
+  std::vector<char> chain_seen_;
   std::vector<mission::Point> start_pos_;
   std::vector<double> start_ready_;
   std::vector<int> has_flown_;

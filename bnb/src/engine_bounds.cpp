@@ -202,7 +202,7 @@ double Engine::bound() {
   }
   // A vehicle that has flown nothing adds its start time to its completion
   // when it flies; that is at least 0 unless a start state has ready < 0.
-  if (!minmax_) return sumc + W + neg_ready_;
+  if (!minmax_) return std::max(sumc + W + neg_ready_, chain_bound());
   // Water level: the vehicles together must absorb W after their ready times.
   // Only the vehicles allowed on some remaining objective absorb work.
   first_legs();
@@ -215,7 +215,7 @@ double Engine::bound() {
   // W_in counts that unit at its cheapest, so the vehicle loses the excess
   // of its cheapest first leg (delta_) on top of its share of W_in.
   level = std::max(level, water_level(W_in, true, live_mask_));
-  const double lb = std::max({maxc, level, ef(root_, release_)});
+  const double lb = std::max({maxc, level, ef(root_, release_), chain_bound()});
   // Below the incumbent, ask whether the remaining work fits at all.
   const double T = prune_ - tol(prune_);
   if (std::isfinite(T) && lb < T && flow_cut(T)) return T;

@@ -103,6 +103,8 @@ bool Engine::compile(std::string& err) {
   if (setup_halted()) return false;
   reach_tables();
   if (setup_halted()) return false;
+  chain_tables();
+  if (setup_halted()) return false;
   mst_units();
   return !setup_halted();
 }

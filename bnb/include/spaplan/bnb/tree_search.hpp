@@ -46,6 +46,9 @@ struct SearchOptions {
   // Relative windows with nothing before them in the term are measured from
   // this instant (Algorithm 1: the end of the previous segment).
   std::optional<double> window_origin;
+  // The synchronized-chain bound (docs/algorithms.md, "Synchronized
+  // chains"); off only to measure or test what it adds.
+  bool chain_bound = true;
   // Dominance pruning with a bounded table of partial schedules (see
   // docs/algorithms.md); only used on instances of at most 64 atoms.
   bool dominance = true;

@@ -1,0 +1,171 @@
+// The synchronized-chain bound (docs/algorithms.md, "Synchronized chains")
+// on random missions whose term is an `S` chain: the root bound never
+// exceeds enumerate's optimum and the search still proves that optimum,
+// for every travel model, task kind, objective, meaning of `.`, windows
+// and `~`; and on the generated `sync` layers, where it is what the other
+// bounds miss.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "spaplan/bench/generator.hpp"
+#include "spaplan/bnb/planners.hpp"
+#include "spaplan/bnb/tree_search.hpp"
+#include "spaplan/schedule/enumerate.hpp"
+#include "spaplan/schedule/verify.hpp"
+#include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
+
+using namespace spaplan;
+
+namespace {
+
+bool below(double bound, double opt) { return bound <= opt + 1e-6 * std::max(1.0, std::abs(opt)); }
+
+// Every duration positive (the bound's condition), point, line and area tasks.
+std::string task_json(int t, int side, const std::string& elig) {
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  const int dur = *rc::gen::inRange(1, 90);
+  const int x = coord(), y = coord();
+  switch (*rc::gen::inRange(0, 8)) {
+    case 0:
+      return fmt::format(R"({{"id": "T{}", "kind": "line", "path": [[{}, {}], [{}, {}]], "duration": {}{}}})", t, x, y,
+                         coord(), coord(), dur, elig);
+    case 1:
+      return fmt::format(R"({{"id": "T{}", "kind": "area", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]], )"
+                         R"("swath": 40, "duration": {}{}}})",
+                         t, x, y, x + 80, y, x + 80, y + 60, x, y + 60, dur, elig);
+    default:
+      return fmt::format(R"({{"id": "T{}", "position": [{}, {}], "duration": {}{}}})", t, x, y, dur, elig);
+  }
+}
+
+// A random mission whose term is two to four blocks joined by `S` or
+// `S[d]`, each a random subterm; null when the draw is no valid scenario.
+std::unique_ptr<testing::Instance> draw_chain(const std::string& travel) {
+  const int side = travel == "dubins" ? 500 : 1000;
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  const int V = *rc::gen::inRange(1, 5);
+  std::string vs = "[";
+  for (int v = 0; v < V; ++v) {
+    const int x = coord(), y = coord(), speed = *rc::gen::inRange(8, 30), heading = *rc::gen::inRange(0, 360);
+    const int start = *rc::gen::inRange(0, 10) < 3 ? *rc::gen::inRange(0, 120) : 0;
+    vs += fmt::format(R"({}{{"id": "v{}", "position": [{}, {}], "speed": {}, "max_bank": {}, "start_time": {}{}}})",
+                      v ? ", " : "", v + 1, x, y, speed, *rc::gen::inRange(15, 46), start,
+                      travel == "dubins" ? fmt::format(R"(, "heading": {})", heading) : "");
+  }
+  vs += "]";
+  const int T = *rc::gen::inRange(2, 6);
+  std::vector<std::vector<int>> eligible(T);
+  std::string tasks = "[";
+  for (int t = 0; t < T; ++t) tasks += (t ? ", " : "") + task_json(t, side, testing::gen_eligibility(V, eligible[t]));
+  tasks += "]";
+  std::string zones = "[";
+  if (travel == "visibility")
+    for (int z = 0, Z = *rc::gen::inRange(1, 3); z < Z; ++z) {
+      const int x = coord(), y = coord(), w = *rc::gen::inRange(50, 300), h = *rc::gen::inRange(50, 300);
+      zones += fmt::format(R"({}{{"id": "Z{}", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]]}})", z ? ", " : "", z,
+                           x, y, x, y + h, x + w, y + h, x + w, y);
+    }
+  zones += "]";
+  const bool timed = *rc::gen::inRange(0, 4) == 0;
+  const int blocks = *rc::gen::inRange(2, 5);
+  int left = *rc::gen::inRange(blocks, 8);
+  std::string spec;
+  for (int b = 0; b < blocks; ++b) {
+    const int n = b + 1 == blocks ? left : *rc::gen::inRange(1, left - (blocks - b - 1) + 1);
+    left -= n;
+    if (b > 0) spec += *rc::gen::element<std::string>(" S ", " S ", " S[25] ");
+    spec += "(" + testing::gen_term_text(testing::gen_atoms(n, eligible), timed, 200, 40) + ")";
+  }
+  const std::string objective = *rc::gen::element<std::string>("cumulative", "minmax");
+  const std::string dot = *rc::gen::element<std::string>("completion", "assignment");
+  const std::string text = fmt::format(
+      R"({{"name": "chain", "travel": "{}", "vehicles": {}, "tasks": {}, "keep_out": {}, "spec": "{}", )"
+      R"("objective": "{}", "dot": "{}"}})",
+      travel, vs, tasks, zones, spec, objective, dot);
+  RC_LOG() << text << "\n";
+  return testing::instance_as_written(text);
+}
+
+void check_chain(const char* travel) {
+  const auto in = draw_chain(travel);
+  RC_PRE(static_cast<bool>(in));
+  const auto& p = in->problem;
+  RC_PRE(schedule::enumerate_candidates(p) <= 20000.0);
+  schedule::EnumeratePlanner en;
+  const auto e = en.solve(p, {}, {});
+  bnb::BnbPlanner bb;
+  const auto b = bb.solve(p, {}, {});
+  RC_TAG(e.status == schedule::Status::Optimal ? "feasible" : "infeasible");
+  if (e.status != schedule::Status::Optimal) {
+    RC_ASSERT(e.status == schedule::Status::Infeasible);
+    RC_ASSERT(b.status == schedule::Status::Infeasible);
+    return;
+  }
+  const double opt = e.plan->cost;
+  const double with = bnb::root_lower_bound(p);
+  bnb::SearchOptions off;
+  off.chain_bound = false;
+  const double without = bnb::root_lower_bound(p, off);
+  RC_LOG() << "optimum " << opt << " root bound " << with << " without the chain " << without << "\n";
+  RC_ASSERT(below(with, opt));
+  RC_ASSERT(with >= without - 1e-9 * std::max(1.0, std::abs(without)));
+  if (with > without + 1e-6 * std::max(1.0, std::abs(without))) RC_TAG("the chain raised the root bound");
+  if (below(opt, with)) RC_TAG("the root bound is the optimum");
+  // The search with the bound at every node still proves the optimum.
+  RC_ASSERT(b.status == schedule::Status::Optimal);
+  RC_ASSERT(b.plan.has_value());
+  RC_ASSERT(testing::same_cost(b.plan->cost, opt));
+  RC_ASSERT(schedule::verify(p, *b.plan).empty());
+  bnb::GreedyPlanner gr;
+  const auto g = gr.solve(p, {}, {});
+  if (g.plan) RC_ASSERT(below(g.plan->lower_bound, opt));
+  // Algorithm 1 searches each block with a synchronized start (a virtual
+  // chain of two): its plans still cost no less than the optimum.
+  bnb::Alg1Planner a1;
+  const auto h = a1.solve(p, {}, {});
+  if (h.plan) {
+    RC_ASSERT(schedule::verify(p, *h.plan).empty());
+    RC_ASSERT(h.plan->cost >= opt - 1e-6 * std::max(1.0, opt));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the synchronized-chain bound stays below enumerate's optimum on random S chains") {
+  rc::prop("euclid", [] { check_chain("euclid"); });
+  rc::prop("visibility", [] { check_chain("visibility"); });
+  rc::prop("dubins", [] { check_chain("dubins"); });
+}
+
+TEST_CASE("the synchronized-chain bound on generated sync layers: below the optimum, above the other bounds") {
+  // Small enough for the tree search to prove the optimum.
+  int raised = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    for (auto cost : {mission::CostKind::Minmax, mission::CostKind::Cumulative})
+      for (auto dot : {mission::DotSemantics::Completion, mission::DotSemantics::Assignment}) {
+        mission::Mission m(bench::generate({"sync", 3, 7, seed}));
+        const schedule::Problem p = schedule::bind(m, cost, dot);
+        const auto r = bnb::tree_search(p, {}, schedule::Termination::node_limit(2'000'000));
+        REQUIRE(r.status == schedule::Status::Optimal);
+        const double with = bnb::root_lower_bound(p);
+        bnb::SearchOptions off;
+        off.chain_bound = false;
+        const double without = bnb::root_lower_bound(p, off);
+        INFO("seed " << seed << " " << mission::to_string(cost) << " " << mission::to_string(dot) << ": optimum "
+                     << r.timing->cost << ", root bound " << with << ", without the chain " << without);
+        CHECK(below(with, r.timing->cost));
+        CHECK(with >= without);
+        raised += with > without + 1e-6 * std::max(1.0, without);
+        // And without it, the same optimum.
+        const auto q = bnb::tree_search(p, off, schedule::Termination::node_limit(2'000'000));
+        REQUIRE(q.status == schedule::Status::Optimal);
+        CHECK(testing::same_cost(q.timing->cost, r.timing->cost));
+      }
+  // The layers' waits are what it sees: it raises the root bound on most.
+  CHECK(raised >= 12);
+}
