@@ -335,7 +335,7 @@ class Engine {
     std::vector<int> init;
     std::vector<std::vector<int>> init_objs;  // by initial atom x vehicle: its objectives
     double span = 0;
-    double sumd = 0;
+    double sumd = 0, dmin = 0;
     std::vector<double> via;
   };
   std::vector<ChainSeg> chain_;

@@ -137,7 +137,11 @@ void Engine::chain_tables() {
       for (int oj : atom_objs_[s.init[ji]])
         s.init_objs[ji * static_cast<std::size_t>(V_) + static_cast<std::size_t>(objs_[oj].vehicle)].push_back(oj);
     s.span = chain_span(s.node);
-    for (int a : s.init) s.sumd += min_dur_[a];
+    s.dmin = kInf;
+    for (int a : s.init) {
+      s.sumd += min_dur_[a];
+      s.dmin = std::min(s.dmin, min_dur_[a]);
+    }
   }
   // Delta_k: T_k+1 - T_k (k >= 1), and the edges of K_k's objectives.
   chain_start_.assign(static_cast<std::size_t>(m) + 1, 0.0);
@@ -276,22 +280,35 @@ double Engine::chain_bound() {
     return T + chain_start_[static_cast<std::size_t>(k)] - chain_start_[static_cast<std::size_t>(next)];
   };
   if (minmax_) return start(m - 1) + chain_[static_cast<std::size_t>(m) - 1].span;
-  // Cumulative: the vehicles of K_k's initial objectives end no earlier than
-  // T_k plus their durations; the others no earlier than now (a vehicle that
-  // has flown nothing: 0, or its start time if that is negative).
+  // Cumulative. A vehicle ends no earlier than now (c_v; one that has flown
+  // nothing: 0, or its start time if that is negative). (a) One block k:
+  // the vehicles of I_k end no earlier than T_k plus their durations.
+  // (b) All blocks: a vehicle whose last initial objective is in K_k ends no
+  // earlier than g_k = T_k plus the least duration in I_k, and at least M_k
+  // = max over k' >= k of |I_k'| vehicles have it in K_k or later; taking
+  // the M_next with the latest, with g' the suffix minimum of g (so
+  // nondecreasing), they add up to at least sum_k (M_k - M_k+1) g'_k, and
+  // the other V - M_next vehicles to at least their c_v.
   std::vector<double> rest(static_cast<std::size_t>(V_));
   for (int v = 0; v < V_; ++v)
     rest[static_cast<std::size_t>(v)] = vcount_[v] > 0 || has_flown_[v] ? vready_[v] : std::min(0.0, vready_[v]);
   std::sort(rest.begin(), rest.end());
   std::vector<double> low(rest.size() + 1, 0.0);
   for (std::size_t i = 0; i < rest.size(); ++i) low[i + 1] = low[i] + rest[i];
-  double best = -kInf;
-  for (int k = next; k < m; ++k) {
+  double best = -kInf, layered = 0, gmin = kInf;
+  int M = 0;
+  for (int k = m - 1; k >= next; --k) {
     const ChainSeg& s = chain_[static_cast<std::size_t>(k)];
-    const int n = static_cast<int>(s.init.size());
-    if (n == 0 || n > V_) continue;
+    const int n = std::min(V_, static_cast<int>(s.init.size()));
+    if (n == 0) continue;
     best = std::max(best, n * start(k) + s.sumd + low[static_cast<std::size_t>(V_ - n)]);
+    gmin = std::min(gmin, start(k) + s.dmin);
+    if (n > M) {
+      layered += (n - M) * gmin;
+      M = n;
+    }
   }
+  if (M > 0 && gmin >= 0) best = std::max(best, layered + low[static_cast<std::size_t>(V_ - M)]);
   return best;
 }
 
