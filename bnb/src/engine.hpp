@@ -264,6 +264,7 @@ class Engine {
   double chain_reach(int k0, int next, bool through);
   double chain_bound();
   bool chain_augment(int i, int sources, double t);
+  bool chain_augment_bits(int i, std::uint64_t& seen);
   double chain_bottleneck(int sinks, int sources, int need);
 
   // --------------------------------------------------------------- search
@@ -343,6 +344,7 @@ class Engine {
   std::vector<double> chain_cost_, chain_vals_;  // scratch of the bottleneck matchings
   std::vector<int> chain_owner_;
   std::vector<char> chain_seen_;
+  std::vector<std::uint64_t> chain_adj_;
   std::vector<mission::Point> start_pos_;
   std::vector<double> start_ready_;
   std::vector<int> has_flown_;
@@ -385,6 +387,7 @@ class Engine {
   double last_start_ = -kInf;
   bool floor_reset_ = false;  // set by place(): the move completed a part of a non-waiting `.`
   double pending_lb_ = kNaN;  // the bound of the child applied last, if known (enter() uses it)
+  double plain_lb_ = 0;       // the last node_bound() without the chain bound (children's ranks)
   double node_cost_ = 0;      // rough operations per bound evaluation
   double prefix_sum_ = 0;
   std::vector<std::pair<int*, int>> itrail_;

@@ -182,6 +182,13 @@ double Engine::ef(int n, double tin) const {
 }
 
 double Engine::bound() {
+  // The chain bound first: past the incumbent nothing else is needed (and
+  // nodes cut so are many once it is tight).
+  const double chain = chain_bound();
+  if (chain >= prune_ - tol(prune_)) {
+    plain_lb_ = chain;
+    return chain;
+  }
   units_.clear();
   units_w_.clear();
   opt_units_.clear();
@@ -202,7 +209,10 @@ double Engine::bound() {
   }
   // A vehicle that has flown nothing adds its start time to its completion
   // when it flies; that is at least 0 unless a start state has ready < 0.
-  if (!minmax_) return std::max(sumc + W + neg_ready_, chain_bound());
+  if (!minmax_) {
+    plain_lb_ = sumc + W + neg_ready_;
+    return std::max(plain_lb_, chain);
+  }
   // Water level: the vehicles together must absorb W after their ready times.
   // Only the vehicles allowed on some remaining objective absorb work.
   first_legs();
@@ -215,10 +225,14 @@ double Engine::bound() {
   // W_in counts that unit at its cheapest, so the vehicle loses the excess
   // of its cheapest first leg (delta_) on top of its share of W_in.
   level = std::max(level, water_level(W_in, true, live_mask_));
-  const double lb = std::max({maxc, level, ef(root_, release_), chain_bound()});
+  plain_lb_ = std::max({maxc, level, ef(root_, release_)});
+  const double lb = std::max(plain_lb_, chain);
   // Below the incumbent, ask whether the remaining work fits at all.
   const double T = prune_ - tol(prune_);
-  if (std::isfinite(T) && lb < T && flow_cut(T)) return T;
+  if (std::isfinite(T) && lb < T && flow_cut(T)) {
+    plain_lb_ = std::max(plain_lb_, T);
+    return T;
+  }
   return lb;
 }
 

@@ -6,6 +6,7 @@
 // route bounds does not see these waits; on the layered `sync` missions
 // they are most of the cost.
 #include <algorithm>
+#include <bit>
 
 #include "engine.hpp"
 
@@ -35,24 +36,64 @@ bool Engine::chain_augment(int i, int sources, double t) {
   return false;
 }
 
+// The same over at most 64 sources, the edges as bit masks (chain_adj_):
+// the bound runs at every node.
+bool Engine::chain_augment_bits(int i, std::uint64_t& seen) {
+  std::uint64_t cand = chain_adj_[static_cast<std::size_t>(i)] & ~seen;
+  while (cand != 0) {
+    const int s = std::countr_zero(cand);
+    cand &= cand - 1;
+    seen |= std::uint64_t{1} << s;
+    int& owner = chain_owner_[static_cast<std::size_t>(s)];
+    if (owner < 0 || chain_augment_bits(owner, seen)) {
+      owner = i;
+      return true;
+    }
+  }
+  return false;
+}
+
 // The least t at which `need` sinks can be matched to distinct sources along
 // edges of chain_cost_ at most t: -inf when need <= 0, +inf when no matching
 // is that large.
 double Engine::chain_bottleneck(int sinks, int sources, int need) {
   if (need <= 0) return -kInf;
+  const auto S = static_cast<std::size_t>(sources);
   auto matched = [&](double t) {
-    chain_owner_.assign(static_cast<std::size_t>(sources), -1);
+    chain_owner_.assign(S, -1);
     int n = 0;
+    if (sources <= 64) {
+      chain_adj_.assign(static_cast<std::size_t>(sinks), 0);
+      for (int i = 0; i < sinks; ++i)
+        for (std::size_t k = 0; k < S; ++k)
+          if (chain_cost_[static_cast<std::size_t>(i) * S + k] <= t) chain_adj_[static_cast<std::size_t>(i)] |= std::uint64_t{1} << k;
+      for (int i = 0; i < sinks && n < need; ++i) {
+        std::uint64_t seen = 0;
+        n += chain_augment_bits(i, seen);
+      }
+      return n >= need;
+    }
     for (int i = 0; i < sinks && n < need; ++i) {
-      chain_seen_.assign(static_cast<std::size_t>(sources), 0);
+      chain_seen_.assign(S, 0);
       n += chain_augment(i, sources, t);
     }
     return n >= need;
   };
+  // No less than the need-th least of the sinks' cheapest edges; often that.
   auto& vals = chain_vals_;
   vals.clear();
-  for (std::size_t i = 0; i < static_cast<std::size_t>(sinks) * static_cast<std::size_t>(sources); ++i)
-    if (chain_cost_[i] < kInf) vals.push_back(chain_cost_[i]);
+  for (int i = 0; i < sinks; ++i) {
+    double c = kInf;
+    for (std::size_t k = 0; k < S; ++k) c = std::min(c, chain_cost_[static_cast<std::size_t>(i) * S + k]);
+    vals.push_back(c);
+  }
+  std::nth_element(vals.begin(), vals.begin() + (need - 1), vals.end());
+  const double floor = vals[static_cast<std::size_t>(need - 1)];
+  if (!(floor < kInf)) return kInf;
+  if (matched(floor)) return floor;
+  vals.clear();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(sinks) * S; ++i)
+    if (chain_cost_[i] > floor && chain_cost_[i] < kInf) vals.push_back(chain_cost_[i]);
   std::sort(vals.begin(), vals.end());
   vals.erase(std::unique(vals.begin(), vals.end()), vals.end());
   if (vals.empty() || !matched(vals.back())) return kInf;

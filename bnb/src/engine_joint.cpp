@@ -387,7 +387,7 @@ void Engine::end_joint() {
 // the state without the picks is bounded. Minmax: a vehicle ends no
 // earlier than T plus its picks.
 double Engine::node_bound() {
-  if (done_[root_]) return leaf_cost();
+  if (done_[root_]) return plain_lb_ = leaf_cost();
   if (jsync_ < 0) return bound();
   const double T = joint_start();
   bool single = true;
@@ -403,7 +403,10 @@ double Engine::node_bound() {
   } else {
     lb = bound();
   }
-  if (minmax_) lb = std::max(lb, T + jmaxdur_);
+  if (minmax_) {
+    lb = std::max(lb, T + jmaxdur_);
+    plain_lb_ = std::max(plain_lb_, T + jmaxdur_);
+  }
   return lb;
 }
 

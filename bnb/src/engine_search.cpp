@@ -175,8 +175,10 @@ void Engine::order_children(int depth) {
       c.lb = node_bound();
       // The bound alone prefers children that postpone work; adding the
       // resulting cost found optima earlier on the layered missions
-      // (docs/results.md).
-      c.rank = c.lb + c.key1;
+      // (docs/results.md). The rank leaves out the synchronized-chain bound
+      // (it still cuts): ranked by it the search found its first better
+      // plans later on the sync layers (docs/results.md).
+      c.rank = plain_lb_ + c.key1;
       undo(mk);
     }
     pending_lb_ = kNaN;
