@@ -402,6 +402,9 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   }
   // Layer by layer (the labels of one more visit), node by node: a node's
   // offers are settled together.
+  // The stop is also polled per 4096 steps tried: where nearly every offer
+  // is dominated or pruned, few labels are kept (found under SIGINT).
+  std::uint64_t tried = 0;
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -410,12 +413,21 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       // A cut odd before the step and holding b: a second visit, paid.
       const std::uint64_t cm = cuts ? d.cut_mask[b] : 0;
       for (const int li : layer) {
+        if ((++tried & 4095U) == 0 && stop.should_stop(-1)) {
+          out.stopped = true;
+          break;
+        }
         const Label& from = all[static_cast<std::size_t>(li)];
         if (steps.blocked(from.node, k, from.mem)) continue;
         const std::uint32_t mem = steps.step(from.node, k, from.mem);
         const double pay = (from.sr & cm) == 0 ? 0.0 : penalty(d.mu, from.sr & cm);
         offer(label(k, from.visits + 1, mem, from.sr ^ cm, from.dual - d.pi[b] + pay,
                     next_step(g, from.clock, from.node, k), li));
+      }
+      if (out.stopped) {
+        offers.clear();
+        ok = false;
+        break;
       }
       ok = settle(k);
     }
