@@ -25,52 +25,12 @@ namespace {
 
 bool below(double bound, double opt) { return bound <= opt + 1e-6 * std::max(1.0, std::abs(opt)); }
 
-// Every duration positive (the bound's condition), point, line and area tasks.
-std::string task_json(int t, int side, const std::string& elig) {
-  auto coord = [side] { return *rc::gen::inRange(0, side); };
-  const int dur = *rc::gen::inRange(1, 90);
-  const int x = coord(), y = coord();
-  switch (*rc::gen::inRange(0, 8)) {
-    case 0:
-      return fmt::format(R"({{"id": "T{}", "kind": "line", "path": [[{}, {}], [{}, {}]], "duration": {}{}}})", t, x, y,
-                         coord(), coord(), dur, elig);
-    case 1:
-      return fmt::format(R"({{"id": "T{}", "kind": "area", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]], )"
-                         R"("swath": 40, "duration": {}{}}})",
-                         t, x, y, x + 80, y, x + 80, y + 60, x, y + 60, dur, elig);
-    default:
-      return fmt::format(R"({{"id": "T{}", "position": [{}, {}], "duration": {}{}}})", t, x, y, dur, elig);
-  }
-}
-
 // A random mission whose term is two to four blocks joined by `S` or
 // `S[d]`, each a random subterm; null when the draw is no valid scenario.
 std::unique_ptr<testing::Instance> draw_chain(const std::string& travel) {
-  const int side = travel == "dubins" ? 500 : 1000;
-  auto coord = [side] { return *rc::gen::inRange(0, side); };
-  const int V = *rc::gen::inRange(1, 5);
-  std::string vs = "[";
-  for (int v = 0; v < V; ++v) {
-    const int x = coord(), y = coord(), speed = *rc::gen::inRange(8, 30), heading = *rc::gen::inRange(0, 360);
-    const int start = *rc::gen::inRange(0, 10) < 3 ? *rc::gen::inRange(0, 120) : 0;
-    vs += fmt::format(R"({}{{"id": "v{}", "position": [{}, {}], "speed": {}, "max_bank": {}, "start_time": {}{}}})",
-                      v ? ", " : "", v + 1, x, y, speed, *rc::gen::inRange(15, 46), start,
-                      travel == "dubins" ? fmt::format(R"(, "heading": {})", heading) : "");
-  }
-  vs += "]";
-  const int T = *rc::gen::inRange(2, 6);
-  std::vector<std::vector<int>> eligible(T);
-  std::string tasks = "[";
-  for (int t = 0; t < T; ++t) tasks += (t ? ", " : "") + task_json(t, side, testing::gen_eligibility(V, eligible[t]));
-  tasks += "]";
-  std::string zones = "[";
-  if (travel == "visibility")
-    for (int z = 0, Z = *rc::gen::inRange(1, 3); z < Z; ++z) {
-      const int x = coord(), y = coord(), w = *rc::gen::inRange(50, 300), h = *rc::gen::inRange(50, 300);
-      zones += fmt::format(R"({}{{"id": "Z{}", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]]}})", z ? ", " : "", z,
-                           x, y, x, y + h, x + w, y + h, x + w, y);
-    }
-  zones += "]";
+  // Every duration positive: the bound's condition.
+  const testing::RandomWorld w = testing::gen_world(travel, 4, 5, true);
+  const auto& eligible = w.eligible;
   const bool timed = *rc::gen::inRange(0, 4) == 0;
   const int blocks = *rc::gen::inRange(2, 5);
   int left = *rc::gen::inRange(blocks, 8);
@@ -86,7 +46,7 @@ std::unique_ptr<testing::Instance> draw_chain(const std::string& travel) {
   const std::string text = fmt::format(
       R"({{"name": "chain", "travel": "{}", "vehicles": {}, "tasks": {}, "keep_out": {}, "spec": "{}", )"
       R"("objective": "{}", "dot": "{}"}})",
-      travel, vs, tasks, zones, spec, objective, dot);
+      travel, w.vehicles, w.tasks, w.zones, spec, objective, dot);
   RC_LOG() << text << "\n";
   return testing::instance_as_written(text);
 }

@@ -97,6 +97,64 @@ std::string gen_vehicles(int V, Coord coord) {
   return out + "]";
 }
 
+// A random world for a travel model ("euclid", "visibility": with one or
+// two keep-out zones, "dubins": headings and a smaller square): 1 to
+// max_vehicles vehicles (speeds 8-29, sometimes a start time), 2 to
+// max_tasks tasks (points, lines, areas; eligibility as gen_eligibility),
+// durations 1-89, or 0 one time in eight unless `positive`. JSON arrays.
+struct RandomWorld {
+  std::string vehicles, tasks, zones;
+  std::vector<std::vector<int>> eligible;
+};
+inline std::string random_task_json(int t, int side, const std::string& elig, bool positive) {
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  const int dur = !positive && *rc::gen::inRange(0, 8) == 0 ? 0 : *rc::gen::inRange(1, 90);
+  const int x = coord(), y = coord();
+  switch (*rc::gen::inRange(0, 10)) {
+    case 0:
+    case 1:
+      return fmt::format(R"({{"id": "T{}", "kind": "line", "path": [[{}, {}], [{}, {}]], "duration": {}{}}})", t, x, y,
+                         coord(), coord(), std::max(dur, 1), elig);
+    case 2:
+      return fmt::format(R"({{"id": "T{}", "kind": "area", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]], )"
+                         R"("swath": 40, "duration": {}{}}})",
+                         t, x, y, x + 80, y, x + 80, y + 60, x, y + 60, std::max(dur, 1), elig);
+    default:
+      return fmt::format(R"({{"id": "T{}", "position": [{}, {}], "duration": {}{}}})", t, x, y, dur, elig);
+  }
+}
+inline RandomWorld gen_world(const std::string& travel, int max_vehicles, int max_tasks, bool positive) {
+  const int side = travel == "dubins" ? 500 : 1000;
+  auto coord = [side] { return *rc::gen::inRange(0, side); };
+  RandomWorld w;
+  const int V = *rc::gen::inRange(1, max_vehicles + 1);
+  w.vehicles = "[";
+  for (int v = 0; v < V; ++v) {
+    const int x = coord(), y = coord(), speed = *rc::gen::inRange(8, 30), heading = *rc::gen::inRange(0, 360);
+    const int start = *rc::gen::inRange(0, 10) < 3 ? *rc::gen::inRange(0, 120) : 0;
+    w.vehicles += fmt::format(
+        R"({}{{"id": "v{}", "position": [{}, {}], "speed": {}, "max_bank": {}, "start_time": {}{}}})", v ? ", " : "",
+        v + 1, x, y, speed, *rc::gen::inRange(15, 46), start,
+        travel == "dubins" ? fmt::format(R"(, "heading": {})", heading) : "");
+  }
+  w.vehicles += "]";
+  const int T = *rc::gen::inRange(2, max_tasks + 1);
+  w.eligible.resize(static_cast<std::size_t>(T));
+  w.tasks = "[";
+  for (int t = 0; t < T; ++t)
+    w.tasks += (t ? ", " : "") + random_task_json(t, side, gen_eligibility(V, w.eligible[static_cast<std::size_t>(t)]), positive);
+  w.tasks += "]";
+  w.zones = "[";
+  if (travel == "visibility")
+    for (int z = 0, Z = *rc::gen::inRange(1, 3); z < Z; ++z) {
+      const int x = coord(), y = coord(), wd = *rc::gen::inRange(50, 300), h = *rc::gen::inRange(50, 300);
+      w.zones += fmt::format(R"({}{{"id": "Z{}", "polygon": [[{}, {}], [{}, {}], [{}, {}], [{}, {}]]}})", z ? ", " : "",
+                             z, x, y, x, y + h, x + wd, y + h, x + wd, y);
+    }
+  w.zones += "]";
+  return w;
+}
+
 // timed: also `~` and windows (absolute, relative, within) on subterms.
 inline rc::Gen<RandomSpec> gen_random_spec(int max_atoms = 6, bool timed = false) {
   return rc::gen::exec([max_atoms, timed] {
