@@ -42,10 +42,7 @@ std::unique_ptr<testing::Instance> draw(const std::string& travel, int max_atoms
   }
   const std::string objective = *rc::gen::element<std::string>("cumulative", "minmax");
   const std::string dot = *rc::gen::element<std::string>("completion", "assignment");
-  const std::string text = fmt::format(
-      R"({{"name": "cg", "travel": "{}", "vehicles": {}, "tasks": {}, "keep_out": {}, "spec": "{}", )"
-      R"("objective": "{}", "dot": "{}"}})",
-      travel, w.vehicles, w.tasks, w.zones, spec, objective, dot);
+  const std::string text = testing::world_scenario("cg", travel, w, spec, objective, dot);
   RC_LOG() << text << "\n";
   return testing::instance_as_written(text);
 }

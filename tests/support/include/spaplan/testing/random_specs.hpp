@@ -155,6 +155,16 @@ inline RandomWorld gen_world(const std::string& travel, int max_vehicles, int ma
   return w;
 }
 
+// The scenario JSON of a world under `travel` with its spec, objective and
+// meaning of `.`.
+inline std::string world_scenario(const std::string& name, const std::string& travel, const RandomWorld& w,
+                                  const std::string& spec, const std::string& objective, const std::string& dot) {
+  return fmt::format(
+      R"({{"name": "{}", "travel": "{}", "vehicles": {}, "tasks": {}, "keep_out": {}, "spec": "{}", )"
+      R"("objective": "{}", "dot": "{}"}})",
+      name, travel, w.vehicles, w.tasks, w.zones, spec, objective, dot);
+}
+
 // timed: also `~` and windows (absolute, relative, within) on subterms.
 inline rc::Gen<RandomSpec> gen_random_spec(int max_atoms = 6, bool timed = false) {
   return rc::gen::exec([max_atoms, timed] {
