@@ -14,10 +14,9 @@ namespace spaplan::bnb::detail {
 
 namespace {
 
-// Static work allowed for one transition's edge costs, and per node for the
-// edges through the current block's objectives (past it the cheaper edges).
+// Static work allowed for one transition's edge costs (per node:
+// SearchOptions::chain_node_work).
 constexpr double kChainStaticWork = 4e6;
-constexpr std::size_t kChainNodeWork = 4096;
 
 }  // namespace
 
@@ -210,32 +209,36 @@ double Engine::chain_via(int k) {
   std::vector<char> anchored(static_cast<std::size_t>(A_), 0);
   chain_anchored(s.node, anchored);
   // Sources: the anchored atoms of K_k; the others, and the vehicles that
-  // fly nothing in it, as zero-cost slots.
-  std::vector<int> sources;
+  // fly nothing in it, as zero-cost slots. `via` takes every atom: a node's
+  // step (chain_reach) needs only that each starts after its vehicle's
+  // ready time.
+  std::vector<int> source_of(static_cast<std::size_t>(K.hi - K.lo), -1);
+  int S = 0;
   int free_slots = V_ - static_cast<int>(s.init.size());
   for (int q = K.lo; q < K.hi; ++q) {
-    const int a = term_atoms_[q];
-    if (anchored[static_cast<std::size_t>(a)])
-      sources.push_back(a);
+    if (anchored[static_cast<std::size_t>(term_atoms_[q])])
+      source_of[static_cast<std::size_t>(q - K.lo)] = S++;
     else
       ++free_slots;
   }
-  const int S = static_cast<int>(sources.size());
   auto& cost = chain_cost_;
   cost.assign(static_cast<std::size_t>(J) * static_cast<std::size_t>(S), kInf);
-  for (int si = 0; si < S; ++si)
-    for (int oi : atom_objs_[sources[static_cast<std::size_t>(si)]]) {
+  for (int q = K.lo; q < K.hi; ++q) {
+    const int si = source_of[static_cast<std::size_t>(q - K.lo)];
+    for (int oi : atom_objs_[term_atoms_[q]]) {
       const Obj& from = objs_[oi];
       for (int ji = 0; ji < J; ++ji)
         for (int oj : nx.init_objs[static_cast<std::size_t>(ji) * static_cast<std::size_t>(V_) +
                                    static_cast<std::size_t>(from.vehicle)]) {
           const double c = from.dur + travel(from.vehicle, from.local, oj);
-          auto& e = cost[static_cast<std::size_t>(ji) * static_cast<std::size_t>(S) + static_cast<std::size_t>(si)];
-          e = std::min(e, c);
           auto& w = s.via[static_cast<std::size_t>(from.vehicle) * static_cast<std::size_t>(J) + static_cast<std::size_t>(ji)];
           w = std::min(w, c);
+          if (si < 0) continue;
+          auto& e = cost[static_cast<std::size_t>(ji) * static_cast<std::size_t>(S) + static_cast<std::size_t>(si)];
+          e = std::min(e, c);
         }
     }
+  }
   if (k == 0) return -kInf;
   const double b = chain_bottleneck(J, S, J - std::max(0, free_slots));
   // No matching at all: some initial objective has no vehicle to come from;
@@ -266,7 +269,7 @@ double Engine::chain_reach(int k0, int next, bool through) {
     std::size_t objs = 0;
     for (int q = K.lo; q < K.hi; ++q)
       if (!dead_[term_atoms_[q]]) objs += atom_objs_[term_atoms_[q]].size();
-    if (objs * static_cast<std::size_t>(J) <= kChainNodeWork) {
+    if (objs * static_cast<std::size_t>(J) <= o_.chain_node_work) {
       for (int q = K.lo; q < K.hi; ++q) {
         const int a = term_atoms_[q];
         if (dead_[a]) continue;

@@ -72,6 +72,16 @@ void check_chain(const char* travel) {
   RC_ASSERT(below(with, opt));
   RC_ASSERT(with >= without - 1e-9 * std::max(1.0, std::abs(without)));
   if (with > without + 1e-6 * std::max(1.0, std::abs(without))) RC_TAG("the chain raised the root bound");
+  // The cheaper step at a node (each vehicle's least step through the
+  // running block, from its ready time): also below the optimum, and the
+  // search with it still proves the optimum.
+  bnb::SearchOptions cheap;
+  cheap.chain_node_work = 0;
+  RC_ASSERT(below(bnb::root_lower_bound(p, cheap), opt));
+  const auto c = bnb::tree_search(p, cheap, {});
+  RC_ASSERT(c.status == schedule::Status::Optimal);
+  RC_ASSERT(c.timing.has_value());
+  RC_ASSERT(testing::same_cost(c.timing->cost, opt));
   if (below(opt, with)) RC_TAG("the root bound is the optimum");
   // The search with the bound at every node still proves the optimum.
   RC_ASSERT(b.status == schedule::Status::Optimal);

@@ -49,6 +49,10 @@ struct SearchOptions {
   // The synchronized-chain bound (docs/algorithms.md, "Synchronized
   // chains"); off only to measure or test what it adds.
   bool chain_bound = true;
+  // At a node, the steps through the running block's open objectives are
+  // walked up to this many (objective, initial atom) pairs; past it each
+  // vehicle's least step, computed once (tests set 0 to check that path).
+  std::size_t chain_node_work = 4096;
   // Dominance pruning with a bounded table of partial schedules (see
   // docs/algorithms.md); only used on instances of at most 64 atoms.
   bool dominance = true;
