@@ -401,9 +401,8 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     ok = settle(j);
   }
   // Layer by layer (the labels of one more visit), node by node: a node's
-  // offers are settled together.
-  // The stop is also polled per 4096 steps tried: where nearly every offer
-  // is dominated or pruned, few labels are kept (found under SIGINT).
+  // offers are settled together. The stop is also polled per 4096 steps
+  // tried: where nearly every offer is dominated or pruned, few are kept.
   std::uint64_t tried = 0;
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
@@ -424,12 +423,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
         offer(label(k, from.visits + 1, mem, from.sr ^ cm, from.dual - d.pi[b] + pay,
                     next_step(g, from.clock, from.node, k), li));
       }
-      if (out.stopped) {
-        offers.clear();
-        ok = false;
-        break;
-      }
-      ok = settle(k);
+      ok = !out.stopped && settle(k);  // (stopped: returned below, offers unread)
     }
   }
   out.labels = static_cast<long long>(all.size());
