@@ -341,7 +341,7 @@ class Engine {
   };
   std::vector<ChainSeg> chain_;
   std::vector<double> chain_start_;  // T_k - T_1 at least, summed from the steps between blocks (k >= 1)
-  std::vector<double> chain_cost_, chain_vals_;  // scratch of the bottleneck matchings
+  std::vector<double> chain_cost_, chain_vals_;  // scratch of the bottleneck matchings (and the cumulative sums)
   std::vector<int> chain_owner_;
   std::vector<char> chain_seen_;
   std::vector<std::uint64_t> chain_adj_;

@@ -107,9 +107,10 @@ double Engine::chain_bottleneck(int sinks, int sources, int need) {
   return vals[lo];
 }
 
-// A lower bound on how long after its atoms may start (`anchored`: none
-// before t) the latest of them ends: the critical path of least durations.
-// Under assignment semantics the later kids of a `.` may start before t.
+// A lower bound on how long after t the latest of n's atoms ends when its
+// anchored atoms (chain_anchored) start no earlier than t: the critical
+// path of least durations. Under assignment semantics the later kids of a
+// `.` may start before t, so only the first counts.
 double Engine::chain_span(int n) const {
   const Node& N = nodes_[n];
   if (N.op == Op::Atom) return min_dur_[N.atom];
@@ -303,9 +304,9 @@ double Engine::chain_bound() {
   const Node& R = nodes_[root_];
   const int m = static_cast<int>(chain_.size());
   const int k0 = active_[root_];
-  const Node& K = nodes_[R.kids[static_cast<std::size_t>(k0)]];
-  bool begun = k0 == 0;
-  for (int q = K.lo; q < K.hi && !begun; ++q) begun = placed_[term_atoms_[q]] != 0;
+  // The running block has begun once one of its atoms is placed: then its
+  // running end (the root waits, so place() keeps it) is finite.
+  const bool begun = k0 == 0 || cur_end_[root_] > -kInf;
   int next = k0;
   double T = -kInf;
   if (begun) {
@@ -333,12 +334,13 @@ double Engine::chain_bound() {
   // the M_next with the latest, with g' the suffix minimum of g (so
   // nondecreasing), they add up to at least sum_k (M_k - M_k+1) g'_k, and
   // the other V - M_next vehicles to at least their c_v.
-  std::vector<double> rest(static_cast<std::size_t>(V_));
+  // low[i]: the sum of the i least c_v (scratch reused: every node).
+  auto& low = chain_vals_;
+  low.assign(static_cast<std::size_t>(V_) + 1, 0.0);
   for (int v = 0; v < V_; ++v)
-    rest[static_cast<std::size_t>(v)] = vcount_[v] > 0 || has_flown_[v] ? vready_[v] : std::min(0.0, vready_[v]);
-  std::sort(rest.begin(), rest.end());
-  std::vector<double> low(rest.size() + 1, 0.0);
-  for (std::size_t i = 0; i < rest.size(); ++i) low[i + 1] = low[i] + rest[i];
+    low[static_cast<std::size_t>(v) + 1] = vcount_[v] > 0 || has_flown_[v] ? vready_[v] : std::min(0.0, vready_[v]);
+  std::sort(low.begin() + 1, low.end());
+  for (std::size_t i = 1; i < low.size(); ++i) low[i] += low[i - 1];
   double best = -kInf, layered = 0, gmin = kInf;
   int M = 0;
   for (int k = m - 1; k >= next; --k) {
