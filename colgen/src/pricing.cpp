@@ -358,12 +358,27 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   };
   // A node's offers, cheapest first (ties in the order offered): each kept
   // unless a kept label dominates it or the threshold has fallen past it.
+  // The stop is polled by work done, not by labels kept: where nearly every
+  // offer is dominated, few are kept, and each dominance scan reads the
+  // node's whole bucket.
+  std::uint64_t work = 0, next_poll = 0;
+  auto poll = [&](std::size_t units) {
+    work += units;
+    if (work < next_poll) return false;
+    next_poll = work + (1U << 16);
+    return stop.should_stop(-1);
+  };
   auto settle = [&](int node) -> bool {
     std::stable_sort(offers.begin(), offers.end(), [](const Label& x, const Label& y) { return x.cost < y.cost; });
     Bucket& b = bucket[node];
     auto dom = [&](const Key& e, const Key& l) { return dominates(e, l, w, g.waits, capped, d.mu); };
     bool go = true;
     for (const Label& L : offers) {
+      if (poll(1 + b.key.size() / 8)) {
+        out.stopped = true;
+        go = false;
+        break;
+      }
       if (pruned(L)) continue;
       const int idx = static_cast<int>(all.size());
       const Key k = key_of(L, idx);
@@ -374,11 +389,6 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       // Kept, and never removed: a route through its atom is listed.
       if (reach) reach->atoms[static_cast<std::size_t>(g.nodes[L.node].atom)] = 1;
       f.note(L.cost, idx);
-      if ((all.size() & 1023U) == 0 && stop.should_stop(-1)) {
-        out.stopped = true;
-        go = false;
-        break;
-      }
       if (static_cast<long long>(all.size()) > o.max_labels) {
         go = false;
         break;
@@ -401,9 +411,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
     ok = settle(j);
   }
   // Layer by layer (the labels of one more visit), node by node: a node's
-  // offers are settled together. The stop is also polled per 4096 steps
-  // tried: where nearly every offer is dominated or pruned, few are kept.
-  std::uint64_t tried = 0;
+  // offers are settled together.
   for (int l = 1; l < K && ok; ++l) {
     layer.swap(next);
     next.clear();
@@ -412,7 +420,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
       // A cut odd before the step and holding b: a second visit, paid.
       const std::uint64_t cm = cuts ? d.cut_mask[b] : 0;
       for (const int li : layer) {
-        if ((++tried & 4095U) == 0 && stop.should_stop(-1)) {
+        if (poll(1)) {
           out.stopped = true;
           break;
         }

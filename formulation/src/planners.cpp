@@ -338,10 +338,16 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   CgFixing fixing;
   if (!external_stop(inc.status) && o.values.get_bool("cg").value_or(true))
     cg = cg_stage(p, inc.best, inc.timing, work, stats, fixing);
+  // A stop that fired during a stage ends `exact` there: no later stage
+  // starts (a MILP's root could otherwise run on past a Ctrl-C).
+  auto halted = [&] {
+    if (!external_stop(inc.status) && work.should_stop(-1)) inc.status = work.reason();
+    return external_stop(inc.status);
+  };
   auto meets = [](double bound, double cost) { return bound >= cost - 1e-9 * std::max(1.0, std::abs(cost)); };
   // Stage 3: the incumbent improved by lns (a share of the time left, or a
   // fixed number of rounds), unless a bound already meets it.
-  if (inc.best && !external_stop(inc.status) && !(cg && meets(*cg, inc.timing->cost)) &&
+  if (inc.best && !halted() && !(cg && meets(*cg, inc.timing->cost)) &&
       o.values.get_bool("lns_stage").value_or(true)) {
     const double bound = cg ? std::max(*cg, inc.lower_bound) : inc.lower_bound;
     const bool short_run = work.time_left() && *work.time_left() < kShortSeconds;
@@ -351,7 +357,7 @@ SolveResult ExactPlanner::solve(const schedule::Problem& p, const schedule::Solv
   if (inc.best && cg && meets(*cg, inc.timing->cost)) {
     return answer(*inc.best, *inc.timing, Status::Optimal, inc.timing->cost, "cg", "");
   }
-  if (external_stop(inc.status) || (!completion && !inc.best)) {
+  if (halted() || (!completion && !inc.best)) {
     if (!inc.best) {
       if (!completion)
         return error(

@@ -255,10 +255,12 @@ class CbcSolverImpl : public MilpSolver {
  public:
   std::string name() const override { return "cbc"; }
 
-  // With a time limit Cbc runs in a child process that is killed if it
-  // outlives the limit (solve_isolated); otherwise here.
+  // With a time limit or a stop condition Cbc runs in a child process that
+  // is ended if it outlives the limit or the stop (solve_isolated): Cbc's
+  // root cut loop passes no event for minutes on large models. Otherwise
+  // here.
   MilpResult solve(const MilpModel& model, const MilpOptions& o) override {
-    if (o.time_limit) return solve_isolated(model, o);
+    if (!o.in_process && (o.time_limit || o.stop_requested)) return solve_isolated(model, o);
     return solve_here(model, o, nullptr);
   }
 
@@ -376,12 +378,15 @@ class CbcSolverImpl : public MilpSolver {
   // the parent kills the child a little after the limit and answers from
   // what the child streamed: its last incumbent and its last bound taken
   // at a consistent state of the tree. On a stop request the child is told
-  // first and given a moment to answer by itself.
+  // first and given a moment to answer by itself. Without a time limit
+  // only a stop ends it early.
   static MilpResult solve_isolated(const MilpModel& model, const MilpOptions& o) {
     const auto t0 = Clock::now();
-    const double limit = std::max(0.0, *o.time_limit);
+    const double limit = o.time_limit ? std::max(0.0, *o.time_limit) : 0.0;
     const auto after = std::chrono::duration<double>(std::min(0.05 + 0.02 * limit, 0.2));
-    const auto hard = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit) + after);
+    const auto hard = o.time_limit ? t0 + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(limit) + after)
+                                   : Clock::time_point::max();
     const auto grace = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.05));
     std::optional<MilpResult> final;
     std::vector<double> incumbent;
@@ -425,7 +430,9 @@ class CbcSolverImpl : public MilpSolver {
     // Past the limit the child stops by itself (or is killed): a stop
     // request then is the limit itself (a Termination's own clock), not an
     // interruption.
-    const auto soft = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+    const auto soft = o.time_limit
+                          ? t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit))
+                          : Clock::time_point::max();
     auto interrupt = [&] { return o.stop_requested && Clock::now() < soft && o.stop_requested(); };
     const detail::ChildRun run = detail::run_in_child(work, on_message, hard, interrupt, grace);
     if (!run.started) {

@@ -23,14 +23,27 @@ fail=0
 methods=$("$exe" solve --help | sed -n 's/.*--method TEXT:{\([^}]*\)}.*/\1/p' | tr ',' ' ')
 [ -n "$methods" ] || { echo "cannot read the methods from spaplan solve --help"; exit 1; }
 
+# exact runs stages one after another (tree search, column generation, lns,
+# MILP, tree search): it is signalled at three moments, so that the signal
+# meets more than one of them (a stage that went on after a signal met in
+# an earlier one once hung here, in the MILP's root).
+runs=""
 for m in $methods; do
   [ "$m" = greedy ] && continue  # one dive: nothing to interrupt
+  case "$m" in
+    enumerate) runs="$runs $m@0.3" ;;
+    exact) runs="$runs $m@2 $m@5 $m@9" ;;
+    *) runs="$runs $m@2" ;;
+  esac
+done
+
+for run in $runs; do
+  m="${run%@*}"
   scen=big.json
   [ "$m" = enumerate ] && scen=enum.json
   out="$m.plan.json"
   next_method=0
-  wait_s=2
-  [ "$m" = enumerate ] && wait_s=0.3
+  wait_s="${run#*@}"
   # A signal that arrives while the scenario is still being read (before
   # the solve installs its handler) kills the process by the default
   # action, which the shell also reports as exit 130, with no output: then
@@ -56,7 +69,7 @@ for m in $methods; do
     if [ "$m" = enumerate ] && [ $rc -eq 0 ]; then
       echo "skip $m: finished (exit 0) before the signal"
     else
-      echo "FAIL $m: the solve ended (exit $rc) before the signal; the instance is meant to be too large:"
+      echo "FAIL $m (signal at ${wait_s} s): the solve ended (exit $rc) before the signal; the instance is meant to be too large:"
       cat "$m.stderr"
       fail=1
     fi
@@ -67,7 +80,7 @@ for m in $methods; do
   # Hang guard only (not a timing assertion): a solve that ignores SIGINT.
   for _ in $(seq 1 600); do kill -0 "$pid" 2> /dev/null || break; sleep 0.2; done
   if kill -0 "$pid" 2> /dev/null; then
-    echo "FAIL $m: still running 120 s after SIGINT"
+    echo "FAIL $m (signal at ${wait_s} s): still running 120 s after SIGINT"
     kill -KILL "$pid"
     wait "$pid"
     fail=1
@@ -85,29 +98,29 @@ for m in $methods; do
   done
   [ "$next_method" = 1 ] && continue
   if [ $rc -ne 130 ]; then
-    echo "FAIL $m: exit $rc after SIGINT, expected 130"
+    echo "FAIL $m (signal at ${wait_s} s): exit $rc after SIGINT, expected 130"
     cat "$m.stderr"
     fail=1
     continue
   fi
   if [ -f "$out" ]; then
     if ! grep -q '"status": "interrupted"' "$out"; then
-      echo "FAIL $m: the written plan does not say status interrupted"
+      echo "FAIL $m (signal at ${wait_s} s): the written plan does not say status interrupted"
       fail=1
     fi
     if ! "$exe" verify "$scen" "$out" > "$m.verify" 2>&1; then
-      echo "FAIL $m: the plan written on SIGINT does not verify:"
+      echo "FAIL $m (signal at ${wait_s} s): the plan written on SIGINT does not verify:"
       cat "$m.verify"
       fail=1
     fi
-    echo "ok   $m: exit 130, incumbent written and valid ($(grep -o '"cost": [0-9.e+]*' "$out" | head -1))"
+    echo "ok   $m (signal at ${wait_s} s): exit 130, incumbent written and valid ($(grep -o '"cost": [0-9.e+]*' "$out" | head -1))"
   else
     if ! grep -q . "$m.stderr"; then
-      echo "FAIL $m: exit 130 without a plan and without saying why"
+      echo "FAIL $m (signal at ${wait_s} s): exit 130 without a plan and without saying why"
       fail=1
     fi
-    echo "ok   $m: exit 130, no incumbent yet: $(head -1 "$m.stderr")"
+    echo "ok   $m (signal at ${wait_s} s): exit 130, no incumbent yet: $(head -1 "$m.stderr")"
   fi
-  ls -a | grep -q '^\..*\.tmp\.' && { echo "FAIL $m: temporary file left behind"; fail=1; }
+  ls -a | grep -q '^\..*\.tmp\.' && { echo "FAIL $m (signal at ${wait_s} s): temporary file left behind"; fail=1; }
 done
 exit $fail

@@ -340,6 +340,7 @@ TEST_CASE("cbc stopped at any point claims nothing it did not prove") {
     int total = 0;
     MilpOptions count;
     count.stop_requested = [&] { return ++total < 0; };
+    count.in_process = true;  // the polls counted here, not in a child
     make_cbc_solver()->solve(knapsack_model(k), count);
     for (bool with_start : {false, true}) {
       MilpModel m = knapsack_model(k);
@@ -350,6 +351,7 @@ TEST_CASE("cbc stopped at any point claims nothing it did not prove") {
         int calls = 0;
         MilpOptions o;
         o.stop_requested = [&] { return ++calls >= at; };
+        o.in_process = true;
         auto r = make_cbc_solver()->solve(m, o);
         INFO("seed " << seed << ", start " << with_start << ", stop at poll " << at << " of " << total << ": "
                      << to_string(r.status) << ", " << r.message);

@@ -76,6 +76,12 @@ struct MilpOptions {
   double absolute_gap = 1e-7;
   LogSink log;               // null: quiet
   StopRequest stop_requested;  // e.g. SIGINT
+  // Cbc only. With a time limit or a stop request, Cbc runs in a child
+  // process that is ended when it outlives either (its root cut loop polls
+  // neither). true: in this process, where the request is polled only at
+  // Cbc's events and Clp's iterations, and is called in this process (a
+  // request that counts its calls, say, counts them all).
+  bool in_process = false;
 };
 
 struct MilpResult {
