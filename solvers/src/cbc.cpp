@@ -27,6 +27,7 @@
 
 #include "child.hpp"
 #include "result_pack.hpp"
+#include "sigint_hold.hpp"
 #include "spaplan/solvers/milp.hpp"
 
 namespace spaplan::solvers {
@@ -64,6 +65,7 @@ class SinkHandler : public CoinMessageHandler {
 // between two simplex iterations.
 struct StopState {
   StopRequest stop_requested;
+  const detail::SigintHold* sigint = nullptr;  // a SIGINT held back is a stop request too
   std::optional<Clock::time_point> deadline;
   bool interrupted = false;
   bool timed_out = false;
@@ -76,7 +78,7 @@ struct StopState {
   bool fired() {
     if (interrupted || timed_out) return true;
     if (deadline && Clock::now() >= *deadline) timed_out = true;
-    else if (stop_requested && stop_requested()) interrupted = true;
+    else if ((stop_requested && stop_requested()) || (sigint && sigint->pending())) interrupted = true;
     return interrupted || timed_out;
   }
 };
@@ -256,9 +258,8 @@ class CbcSolverImpl : public MilpSolver {
   std::string name() const override { return "cbc"; }
 
   // With a time limit or a stop condition Cbc runs in a child process that
-  // is ended if it outlives the limit or the stop (solve_isolated): Cbc's
-  // root cut loop passes no event for minutes on large models. Otherwise
-  // here.
+  // is ended if it outlives the limit or the stop (solve_isolated): Cbc
+  // polls only between nodes and cut passes. Otherwise here.
   MilpResult solve(const MilpModel& model, const MilpOptions& o) override {
     if (!o.in_process && (o.time_limit || o.stop_requested)) return solve_isolated(model, o);
     return solve_here(model, o, nullptr);
@@ -272,8 +273,12 @@ class CbcSolverImpl : public MilpSolver {
     res.start_valid = !start.empty();
     auto done = [&](MilpResult r) { return finish(model, o, start, std::move(r), t0); };
 
+    // (Clp's initial solves, of the root and of some heuristics, would take
+    // the caller's SIGINT: sigint_hold.hpp.)
+    const detail::SigintHold hold;
     StopState stop;
     stop.stop_requested = o.stop_requested;
+    stop.sigint = &hold;
     if (o.time_limit)
       stop.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*o.time_limit));
     if ((o.time_limit && *o.time_limit <= 0) || stop.fired()) return done(stopped(stop, "before Cbc started"));

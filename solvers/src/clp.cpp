@@ -1,5 +1,6 @@
 // The Clp backend for linear programs: the model goes in through OsiClp and
 // the dual simplex solves it, with no branch and cut around it.
+#include <ClpEventHandler.hpp>
 #include <ClpSimplex.hpp>
 #include <CoinMessageHandler.hpp>
 #include <CoinPackedMatrix.hpp>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sigint_hold.hpp"
 #include "spaplan/solvers/milp.hpp"
 
 namespace spaplan::solvers {
@@ -18,6 +20,27 @@ namespace spaplan::solvers {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Ends the simplex between iterations when the caller asks or a SIGINT is
+// held back (Clp then reports status 5, "stopped by event").
+class LpStop : public ClpEventHandler {
+ public:
+  // (Clp copies the handler, into its presolved model too: the flag is shared.)
+  LpStop(const StopRequest* asked, const detail::SigintHold* sigint, bool* stopped)
+      : asked_(asked), sigint_(sigint), stopped_(stopped) {}
+  ClpEventHandler* clone() const override { return new LpStop(*this); }
+  int event(Event which) override {
+    if (which != endOfIteration) return -1;
+    if (!(*asked_ && (*asked_)()) && !sigint_->pending()) return -1;
+    *stopped_ = true;
+    return 0;
+  }
+
+ private:
+  const StopRequest* asked_;
+  const detail::SigintHold* sigint_;
+  bool* stopped_;
+};
 
 class ClpSolverImpl : public MilpSolver {
  public:
@@ -43,6 +66,9 @@ class ClpSolverImpl : public MilpSolver {
       return done(res);
     }
     try {
+      // Clp's initialSolve would take the caller's SIGINT (sigint_hold.hpp);
+      // one held back is delivered when this block ends.
+      const detail::SigintHold hold;
       OsiClpSolverInterface osi;
       const double inf = osi.getInfinity();
       auto to_osi = [inf](double v) { return v == kInf ? inf : v == -kInf ? -inf : v; };
@@ -68,9 +94,15 @@ class ClpSolverImpl : public MilpSolver {
       osi.messageHandler()->setLogLevel(0);
       osi.getModelPtr()->messageHandler()->setLogLevel(0);
       if (o.time_limit) osi.getModelPtr()->setMaximumSeconds(*o.time_limit);
+      bool stopped = false;
+      const LpStop events(&o.stop_requested, &hold, &stopped);
+      osi.getModelPtr()->passInEventHandler(&events);
       osi.initialSolve();
       res.ok = true;
-      if (osi.isProvenOptimal()) {
+      if (stopped && !osi.isProvenOptimal()) {
+        res.status = SolveStatus::Interrupted;
+        res.message = "the LP was stopped on request";
+      } else if (osi.isProvenOptimal()) {
         const double* x = osi.getColSolution();
         res.solution.assign(x, x + n);
         res.objective = model.objective_value(res.solution);

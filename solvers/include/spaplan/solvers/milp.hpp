@@ -77,10 +77,12 @@ struct MilpOptions {
   LogSink log;               // null: quiet
   StopRequest stop_requested;  // e.g. SIGINT
   // Cbc only. With a time limit or a stop request, Cbc runs in a child
-  // process that is ended when it outlives either (its root cut loop polls
-  // neither). true: in this process, where the request is polled only at
-  // Cbc's events and Clp's iterations, and is called in this process (a
-  // request that counts its calls, say, counts them all).
+  // process that is ended when it outlives either (Cbc polls only between
+  // nodes and cut passes). true: in this process, where the request is
+  // polled only at Cbc's events and Clp's iterations, and is called in
+  // this process (a request that counts its calls, say, counts them all).
+  // Either way a SIGINT that arrives during a solve in this process is held
+  // back until it returns (Clp would otherwise take it), and ends it.
   bool in_process = false;
 };
 
