@@ -292,6 +292,20 @@ std::vector<int> path_of(const std::vector<Label>& all, int i) {
   return nodes;
 }
 
+// The stop, polled by work done, not by labels kept: where nearly every
+// offer is dominated, few are kept, and each dominance scan reads the
+// node's whole bucket.
+struct WorkPoll {
+  const schedule::Termination& stop;
+  std::uint64_t work = 0, next = 0;
+  bool operator()(std::size_t units) {
+    work += units;
+    if (work < next) return false;
+    next = work + (1U << 16);
+    return stop.should_stop(-1);
+  }
+};
+
 }  // namespace
 
 PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals& d, const RouteBoundOptions& o,
@@ -358,16 +372,7 @@ PricingOutcome price(const VehicleGraph& g, int v, const NgSets& ng, const Duals
   };
   // A node's offers, cheapest first (ties in the order offered): each kept
   // unless a kept label dominates it or the threshold has fallen past it.
-  // The stop is polled by work done, not by labels kept: where nearly every
-  // offer is dominated, few are kept, and each dominance scan reads the
-  // node's whole bucket.
-  std::uint64_t work = 0, next_poll = 0;
-  auto poll = [&](std::size_t units) {
-    work += units;
-    if (work < next_poll) return false;
-    next_poll = work + (1U << 16);
-    return stop.should_stop(-1);
-  };
+  WorkPoll poll{stop};
   auto settle = [&](int node) -> bool {
     std::stable_sort(offers.begin(), offers.end(), [](const Label& x, const Label& y) { return x.cost < y.cost; });
     Bucket& b = bucket[node];
