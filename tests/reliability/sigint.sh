@@ -25,8 +25,8 @@ methods=$("$exe" solve --help | sed -n 's/.*--method TEXT:{\([^}]*\)}.*/\1/p' | 
 
 # exact runs stages one after another (tree search, column generation, lns,
 # MILP, tree search): it is signalled at three moments, so that the signal
-# meets more than one of them (a stage that went on after a signal met in
-# an earlier one once hung here, in the MILP's root).
+# meets more than one of them (a signal that Clp took during the column
+# generation's LPs once let it run on through every later stage).
 runs=""
 for m in $methods; do
   [ "$m" = greedy ] && continue  # one dive: nothing to interrupt
