@@ -188,12 +188,17 @@ const Choice& Legs::choice(int atom, int vehicle, int option) const {
 }
 
 double Legs::time(int v, int a, int oa, int b, int ob) {
+  const mission::Mission& m = p_.m();
+  // A straight leg costs less to compute than to look up (on 16 x 400 the
+  // memo's lookups were 15% of an lns run); the same call as below, so the
+  // same value.
+  if (m.travel_model() == mission::TravelModel::Euclid)
+    return m.travel_time(v, a < 0 ? m.vehicle(v).position : choice(a, v, oa).exit, choice(b, v, ob).entry);
   auto id = [&](int atom, int option, int vehicle) { return first_[static_cast<std::size_t>(atom)] + index(atom, vehicle, option); };
   const auto n = static_cast<std::uint64_t>(ids_ + 1);
   const std::uint64_t from = a < 0 ? 0 : static_cast<std::uint64_t>(id(a, oa, v)) + 1;
   const std::uint64_t key = (static_cast<std::uint64_t>(v) * n + from) * n + static_cast<std::uint64_t>(id(b, ob, v));
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
-  const mission::Mission& m = p_.m();
   const mission::Point src = a < 0 ? m.vehicle(v).position : choice(a, v, oa).exit;
   const double t = m.travel_time(v, src, choice(b, v, ob).entry);
   memo_.emplace(key, t);

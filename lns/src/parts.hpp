@@ -99,8 +99,8 @@ struct Solution {
 // Empty when the arcs form a cycle (a plan the timing would reject).
 std::vector<double> global_order(const Solution& s, const TermIndex& ti);
 
-// Travel times between choices, computed once each (keep-out routing and
-// Dubins legs are not cheap).
+// Travel times between choices: keep-out routing and Dubins legs are
+// computed once each (they are not cheap), straight legs every time.
 class Legs {
  public:
   explicit Legs(const schedule::Problem& p);
