@@ -1,6 +1,7 @@
 #include "parts.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "spaplan/schedule/structure.hpp"
 
@@ -190,10 +191,16 @@ const Choice& Legs::choice(int atom, int vehicle, int option) const {
 double Legs::time(int v, int a, int oa, int b, int ob) {
   const mission::Mission& m = p_.m();
   // A straight leg costs less to compute than to look up (on 16 x 400 the
-  // memo's lookups were 15% of an lns run); the same call as below, so the
-  // same value.
-  if (m.travel_model() == mission::TravelModel::Euclid)
-    return m.travel_time(v, a < 0 ? m.vehicle(v).position : choice(a, v, oa).exit, choice(b, v, ob).entry);
+  // memo's lookups were 15% of an lns run), and a square root less than
+  // std::hypot (the timing's), which was then over a third. The two may
+  // differ in the last bit; the repairs only estimate with these (the exact
+  // repair's cut keeps a margin of 1e-9), and every plan is timed by the
+  // timing.
+  if (m.travel_model() == mission::TravelModel::Euclid) {
+    const mission::Point s = a < 0 ? m.vehicle(v).position : choice(a, v, oa).exit, e = choice(b, v, ob).entry;
+    const double dx = e.x - s.x, dy = e.y - s.y;
+    return std::sqrt(dx * dx + dy * dy) / m.vehicle(v).speed;
+  }
   auto id = [&](int atom, int option, int vehicle) { return first_[static_cast<std::size_t>(atom)] + index(atom, vehicle, option); };
   const auto n = static_cast<std::uint64_t>(ids_ + 1);
   const std::uint64_t from = a < 0 ? 0 : static_cast<std::uint64_t>(id(a, oa, v)) + 1;
