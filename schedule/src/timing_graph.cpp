@@ -25,6 +25,105 @@ std::string where(const Gap& g) {
   return fmt::format("`{}` at {}:{}", g.sync ? "S" : ".", g.loc.line, g.loc.column);
 }
 
+// A head start for fixpoint() on a graph without min nodes: the edges
+// relaxed component by component of the graph's strongly connected
+// components, in topological order, each until it settles (Tarjan,
+// iterative: a recursion could be as deep as the plan is long). Edges
+// into the mission start are left to the passes. The passes alone needed
+// about one per synchronized start in a row (the legs come before the gaps
+// in the edge list): 44 per timing on `sync` 16 x 400, half of an lns run.
+// Every value set here is the length of a walk from the start, so the
+// passes that follow, which prove what they prove from any such values,
+// then usually find nothing left to raise. A component that has not
+// settled after as many rounds as it has nodes holds a positive cycle:
+// the head start stops there and the passes find it.
+void head_start(int nodes, const std::vector<Edge>& edges, Fixpoint& f) {
+  const int m = static_cast<int>(edges.size());
+  std::vector<int> out_head(static_cast<std::size_t>(nodes) + 1, 0), in_head(out_head);
+  for (const Edge& e : edges) {
+    if (e.to == 0) continue;
+    ++out_head[static_cast<std::size_t>(e.from) + 1];
+    ++in_head[static_cast<std::size_t>(e.to) + 1];
+  }
+  for (int n = 0; n < nodes; ++n) {
+    out_head[n + 1] += out_head[n];
+    in_head[n + 1] += in_head[n];
+  }
+  std::vector<int> out(static_cast<std::size_t>(out_head[nodes])), in(static_cast<std::size_t>(in_head[nodes]));
+  {
+    std::vector<int> of(out_head.begin(), out_head.end() - 1), inf(in_head.begin(), in_head.end() - 1);
+    for (int e = 0; e < m; ++e) {
+      if (edges[e].to == 0) continue;
+      out[static_cast<std::size_t>(of[edges[e].from]++)] = edges[e].to;
+      in[static_cast<std::size_t>(inf[edges[e].to]++)] = e;
+    }
+  }
+  // Tarjan: components come out sinks first; `comps` holds their nodes in
+  // that order, `ends` where each ends.
+  std::vector<int> index(static_cast<std::size_t>(nodes), -1), low(index), next(out_head.begin(), out_head.end() - 1);
+  std::vector<char> on(static_cast<std::size_t>(nodes), 0);
+  std::vector<int> calls, stack, comps, ends;
+  comps.reserve(static_cast<std::size_t>(nodes));
+  int counter = 0;
+  for (int root = 0; root < nodes; ++root) {
+    if (index[root] != -1) continue;
+    auto enter = [&](int v) {
+      index[v] = low[v] = counter++;
+      stack.push_back(v);
+      on[v] = 1;
+      calls.push_back(v);
+    };
+    enter(root);
+    while (!calls.empty()) {
+      const int v = calls.back();
+      if (next[v] < out_head[v + 1]) {
+        const int w = out[static_cast<std::size_t>(next[v]++)];
+        if (index[w] == -1)
+          enter(w);
+        else if (on[w])
+          low[v] = std::min(low[v], index[w]);
+        continue;
+      }
+      calls.pop_back();
+      if (!calls.empty()) low[calls.back()] = std::min(low[calls.back()], low[v]);
+      if (low[v] != index[v]) continue;
+      int w = -1;
+      do {
+        w = stack.back();
+        stack.pop_back();
+        on[w] = 0;
+        comps.push_back(w);
+      } while (w != v);
+      ends.push_back(static_cast<int>(comps.size()));
+    }
+  }
+  auto raise = [](double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); };
+  for (int c = static_cast<int>(ends.size()) - 1; c >= 0; --c) {
+    const int lo = c == 0 ? 0 : ends[c - 1], hi = ends[c];
+    const int rounds = hi - lo == 1 ? 1 : hi - lo + 1;
+    bool changed = true;
+    for (int r = 0; r < rounds && changed; ++r) {
+      changed = false;
+      for (int i = lo; i < hi; ++i) {
+        const int v = comps[static_cast<std::size_t>(i)];
+        if (v == 0) continue;
+        for (int k = in_head[v]; k < in_head[v + 1]; ++k) {
+          const int e = in[static_cast<std::size_t>(k)];
+          const Edge& ed = edges[e];
+          if (f.dist[ed.from] == kNegInf) continue;
+          const double cand = ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w;
+          if (raise(cand, f.dist[v])) {
+            f.dist[v] = cand;
+            f.pred[v] = e;
+            changed = true;
+          }
+        }
+      }
+    }
+    if (changed && hi - lo > 1) return;  // a positive cycle: the passes find it
+  }
+}
+
 }  // namespace
 
 // Least solution of x_to >= x_from + w (max nodes) and x_to >= min over
@@ -47,6 +146,7 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
   horizon *= 1 + 1e-9;
   const long long max_passes = any_min ? std::max<long long>(20LL * g.nodes, 200000) : g.nodes;
   auto raise = [](double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); };
+  if (!any_min) head_start(g.nodes, edges, f);
   int changed = -1;
   for (long long pass = 0; pass < max_passes; ++pass) {
     changed = -1;
@@ -306,6 +406,9 @@ std::string TimingGraph::explain(const std::vector<Edge>& edges, const Fixpoint&
     if (y == x || cycle.size() > static_cast<std::size_t>(g.nodes)) break;
   }
   std::reverse(cycle.begin(), cycle.end());
+  // From its first-built constraint, so that the words do not depend on
+  // where the passes happened to enter the cycle.
+  std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
   auto node_name = [&](int n) {
     return n == 0 ? std::string("the mission start") : n <= A ? name_of(n - 1) : g.aux_name[n - A - 1];
   };
