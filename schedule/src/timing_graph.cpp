@@ -25,6 +25,17 @@ std::string where(const Gap& g) {
   return fmt::format("`{}` at {}:{}", g.sync ? "S" : ".", g.loc.line, g.loc.column);
 }
 
+// Whether a candidate value raises a node: by more than the rounding of the
+// sums (values only rise, so this also ends the passes).
+bool raises(double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); }
+
+// What edge e offers its head: its tail's value plus its weight (the start
+// is 0; an unreached tail offers nothing).
+double offered(const Fixpoint& f, const Edge& e) {
+  if (e.from == 0) return e.w;
+  return f.dist[e.from] == kNegInf ? kNegInf : f.dist[e.from] + e.w;
+}
+
 // A head start for fixpoint() on a graph without min nodes: the edges
 // relaxed component by component of the graph's strongly connected
 // components, in topological order, each until it settles (Tarjan,
@@ -97,7 +108,6 @@ void head_start(int nodes, const std::vector<Edge>& edges, Fixpoint& f) {
       ends.push_back(static_cast<int>(comps.size()));
     }
   }
-  auto raise = [](double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); };
   for (int c = static_cast<int>(ends.size()) - 1; c >= 0; --c) {
     const int lo = c == 0 ? 0 : ends[c - 1], hi = ends[c];
     const int rounds = hi - lo == 1 ? 1 : hi - lo + 1;
@@ -110,9 +120,8 @@ void head_start(int nodes, const std::vector<Edge>& edges, Fixpoint& f) {
         for (int k = in_head[v]; k < in_head[v + 1]; ++k) {
           const int e = in[static_cast<std::size_t>(k)];
           const Edge& ed = edges[e];
-          if (f.dist[ed.from] == kNegInf) continue;
-          const double cand = ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w;
-          if (raise(cand, f.dist[v])) {
+          const double cand = offered(f, ed);
+          if (cand != kNegInf && raises(cand, f.dist[v])) {
             f.dist[v] = cand;
             f.pred[v] = e;
             changed = true;
@@ -145,7 +154,6 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
   for (const Edge& e : edges) horizon += std::max(0.0, e.w);
   horizon *= 1 + 1e-9;
   const long long max_passes = any_min ? std::max<long long>(20LL * g.nodes, 200000) : g.nodes;
-  auto raise = [](double cand, double cur) { return cand > cur + 1e-9 * std::max(1.0, std::abs(cand)); };
   if (!any_min) head_start(g.nodes, edges, f);
   int changed = -1;
   for (long long pass = 0; pass < max_passes; ++pass) {
@@ -153,17 +161,17 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
     for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
       const Edge& ed = edges[e];
       if (g.is_min[ed.to] || f.dist[ed.from] == kNegInf) continue;
-      const double cand = ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w;
+      const double cand = offered(f, ed);
       if (ed.to == 0) {
         // A deadline: the mission start is fixed, so this is a conflict.
-        if (raise(cand, 0.0)) {
+        if (raises(cand, 0.0)) {
           f.pred[0] = e;
           f.trigger = 0;
           return f;
         }
         continue;
       }
-      if (raise(cand, f.dist[ed.to])) {
+      if (raises(cand, f.dist[ed.to])) {
         f.dist[ed.to] = cand;
         f.pred[ed.to] = e;
         changed = ed.to;
@@ -175,13 +183,13 @@ Fixpoint fixpoint(const Graph& g, const std::vector<Edge>& edges, const std::vec
       int arg = -1;
       for (int e : min_in[n]) {
         const Edge& ed = edges[e];
-        const double c = f.dist[ed.from] == kNegInf ? kNegInf : (ed.from == 0 ? ed.w : f.dist[ed.from] + ed.w);
+        const double c = offered(f, ed);
         if (c < best) {
           best = c;
           arg = e;
         }
       }
-      if (best != kNegInf && raise(best, f.dist[n])) {
+      if (best != kNegInf && raises(best, f.dist[n])) {
         f.dist[n] = best;
         f.pred[n] = arg;
         changed = n;
