@@ -4,6 +4,7 @@ spaplan_add_library(lns
   src/parts.cpp
   src/order.cpp
   src/moves.cpp
+  src/insert.cpp
   src/exact.cpp
   src/search.cpp
   src/lns_planner.cpp

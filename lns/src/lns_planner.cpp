@@ -60,7 +60,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
     set_anytime_rule(p, stop.time_left().has_value() || stop.nodes_allowed().has_value(), lo);
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
-  if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;
+  if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;  // else improve() decides
   // A dive the stop cut short keeps its status; its plan is still improved
   // only if time is left (improve polls the same stop).
   lo.lower_bound = start.lower_bound;
@@ -106,8 +106,8 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
                        "lns: exactly this many destroy-and-repair rounds (unset: until 5000, or 100 per atom, in a row bring no new best plan; under --time-limit or --node-limit such a stagnation restarts from the best plan, kicked, until the limit, or until atoms squared over 16 (at least 2) restarts in a row bring no new best plan and the last one is older than nine tenths of the rounds run)"});
   s.options.push_back({"lns_exact", "--lns-exact", schedule::OptionType::Int, {}, 0.0, 6.0, "3",
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
-  s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "0",
-                       "lns: 1: the greedy repair estimates with the waits of the last timing (0: travel and task time)"});
+  s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "none",
+                       "lns: the greedy repair's estimate: 1: with the waits of the last timing and the delays a place causes on other vehicles; 0: travel and task time (unset: each round draws one by adaptive weights where the term makes objectives wait, through an S, a ~ or a . under completion order; elsewhere 0)"});
   using schedule::StatKind;
   s.stats = {{"iterations", StatKind::Count, "lns: rounds run"},
              {"improved", StatKind::Count, "lns: rounds that found a new best plan"},

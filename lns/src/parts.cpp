@@ -98,12 +98,14 @@ std::tuple<int, int, int> TermIndex::split(int x, int y) const {
   return {px[i].first, px[i].second, py[i].second};
 }
 
-bool TermIndex::before(int x, int y) const {
+bool TermIndex::before(int x, int y) const { return order(x, y) > 0; }
+
+int TermIndex::order(int x, int y) const {
   const auto [node, kx, ky] = split(x, y);
-  if (node < 0) return false;
+  if (node < 0) return 0;
   const spec::Op op = nodes_[static_cast<std::size_t>(node)].op;
-  const bool ordered = op == spec::Op::Seq || op == spec::Op::Sync || op == spec::Op::StartAfter;
-  return ordered && kx < ky;
+  if (op != spec::Op::Seq && op != spec::Op::Sync && op != spec::Op::StartAfter) return 0;
+  return kx < ky ? 1 : -1;
 }
 
 bool TermIndex::must_end_before(int x, int y, bool completion) const {

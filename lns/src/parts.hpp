@@ -47,6 +47,8 @@ class TermIndex {
   // different operands of a `.`, `S` or `~`, x's first (a vehicle cannot
   // start y after x has started or ended while flying y first).
   bool before(int x, int y) const;
+  // 1: before(x, y); -1: before(y, x); 0: neither (one split of the paths).
+  int order(int x, int y) const;
   // Whether x must end before y starts: different operands of an `S`, or
   // of a `.` under completion semantics (`completion`), x's first. Then a
   // vehicle flying y before x has no timing when either has a positive

@@ -34,25 +34,26 @@ constexpr double kExactWeight = 0.25;            // the exact operators' startin
 
 double same(double a) { return 1e-9 * std::max(1.0, std::abs(a)); }
 
+template <int N>
 struct Weights {
-  std::array<double, kOps> w{}, score{};
-  std::array<int, kOps> uses{};
+  std::array<double, N> w{}, score{};
+  std::array<int, N> uses{};
   // The work the rounds of each operator did, in timings: a greedy round
   // times one plan, an exact one every candidate it looks at, plus its
   // placements looked at (kPlacementsPerTiming of them cost about one
   // timing); counted rather than clocked so that a run stays deterministic.
-  std::array<double, kOps> work{};
+  std::array<double, N> work{};
 
   int pick(detail::Rng& rng) const {
     double total = 0;
     for (double x : w) total += x;
     double r = rng.unit() * total;
-    for (int i = 0; i < kOps; ++i) {
+    for (int i = 0; i < N; ++i) {
       if (w[static_cast<std::size_t>(i)] <= 0) continue;
       if (r < w[static_cast<std::size_t>(i)]) return i;
       r -= w[static_cast<std::size_t>(i)];
     }
-    for (int i = kOps - 1; i >= 0; --i)
+    for (int i = N - 1; i >= 0; --i)
       if (w[static_cast<std::size_t>(i)] > 0) return i;
     return 0;
   }
@@ -93,6 +94,7 @@ struct Ctx {
   const LnsOptions& o;
   LnsStats& st;
   const schedule::Termination& stop;
+  bool waits;  // the greedy repair's estimate this round (LnsOptions::waits)
 };
 
 // How a repair ended: nothing to repair, a plan without a timing, or a
@@ -111,7 +113,7 @@ Repaired timed(const schedule::Problem& p, detail::Solution& s) {
 Repaired greedy_round(Ctx& c, int op, int placed, const std::vector<double>& rank, detail::Solution& cand) {
   auto moved = detail::remove_atoms(static_cast<Removal>(op), removal_size(placed, c.rng), cand, c.ti, c.legs, c.rng);
   detail::Rng* noise = c.rng.below(2) == 0 ? &c.rng : nullptr;
-  if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, noise, c.o.waits)) return Repaired::None;
+  if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, noise, c.waits)) return Repaired::None;
   return timed(c.p, cand);
 }
 
@@ -127,7 +129,7 @@ Repaired exact_round(Ctx& c, const std::vector<double>& rank, detail::Solution& 
   ++c.st.exact;
   detail::Solution greedy = cand;
   Repaired g = Repaired::Untimed;
-  if (detail::insert_atoms(c.p, moved, greedy, c.ti, c.legs, rank, nullptr, c.o.waits)) g = timed(c.p, greedy);
+  if (detail::insert_atoms(c.p, moved, greedy, c.ti, c.legs, rank, nullptr, c.waits)) g = timed(c.p, greedy);
   const double incumbent = g == Repaired::Timed ? greedy.cost : std::numeric_limits<double>::infinity();
   const auto e = detail::exact_insert(c.p, moved, cand, c.ti, c.legs, {c.o.exact_leaves, kExactNodes, &c.stop}, incumbent);
   c.st.exact_complete += e.complete;
@@ -154,7 +156,7 @@ Repaired exact_alternative_round(Ctx& c, const std::vector<double>& rank, detail
     std::vector<int> in;
     for (int a = n->lo; a < n->hi; ++a)
       if (cand.selected[static_cast<std::size_t>(a)]) in.push_back(a);
-    if (!detail::insert_atoms(c.p, std::move(in), cand, c.ti, c.legs, rank, nullptr, c.o.waits)) return Repaired::None;
+    if (!detail::insert_atoms(c.p, std::move(in), cand, c.ti, c.legs, rank, nullptr, c.waits)) return Repaired::None;
     return timed(c.p, cand);
   }
   ++c.st.exact;
@@ -196,12 +198,57 @@ detail::Solution kicked(Ctx& c, const detail::Solution& best, int placed) {
   for (int t = 0; t < 5; ++t) {
     detail::Solution cand = best;
     auto moved = detail::remove_atoms(Removal::Random, lo + c.rng.below(hi - lo + 1), cand, c.ti, c.legs, c.rng);
-    if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, &c.rng, c.o.waits))
+    if (moved.empty() || !detail::insert_atoms(c.p, std::move(moved), cand, c.ti, c.legs, rank, &c.rng, c.waits))
       continue;
     if (timed(c.p, cand) == Repaired::Timed) return cand;
   }
   return best;
 }
+
+// Whether the term makes an objective wait for others: an `S`, a `~`, a
+// `.` under completion order (the waits estimate pays there; without such
+// waits it only differs by keeping the old starts of a shortened route).
+bool waits_for_others(const schedule::Problem& p, const detail::TermIndex& ti) {
+  const bool completion = p.dot == mission::DotSemantics::Completion;
+  return std::any_of(ti.sequences().begin(), ti.sequences().end(), [&](const detail::NodeSpan& n) {
+    return n.op == spec::Op::Sync || n.op == spec::Op::StartAfter || (n.op == spec::Op::Seq && completion);
+  });
+}
+
+// The greedy repairs' two estimates, weighted as the operators are: by
+// travel and task time (0) and with the waits (1). Both where the term
+// makes objectives wait and the option is unset; the exact repair's greedy
+// start and the kicks use the waits there.
+class Estimates {
+ public:
+  Estimates(const schedule::Problem& p, const detail::TermIndex& ti, const LnsOptions& o)
+      : fallback_(o.waits.value_or(waits_for_others(p, ti))) {
+    if (o.waits)
+      w_.w = {*o.waits ? 0.0 : 1.0, *o.waits ? 1.0 : 0.0};
+    else
+      w_.w = {1.0, fallback_ ? 1.0 : 0.0};
+    both_ = w_.w[0] > 0 && w_.w[1] > 0;
+  }
+  // The estimate outside the greedy rounds.
+  bool fallback() const { return fallback_; }
+  // A greedy round's estimate (a random draw only when both are in play).
+  bool pick(detail::Rng& rng) {
+    e_ = both_ ? w_.pick(rng) : w_.w[1] > 0 ? 1 : 0;
+    ++w_.uses[static_cast<std::size_t>(e_)];
+    w_.work[static_cast<std::size_t>(e_)] += 1;
+    return e_ == 1;
+  }
+  // The score of the round's plan, for the estimate its greedy round used.
+  void credit(bool greedy, double score) {
+    if (greedy) w_.score[static_cast<std::size_t>(e_)] += score;
+  }
+  void update() { w_.update(); }
+
+ private:
+  bool fallback_, both_ = false;
+  Weights<2> w_;
+  int e_ = 0;
+};
 
 }  // namespace
 
@@ -218,7 +265,8 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   detail::TermIndex ti(p.term, p.atom_count());
   detail::Legs legs(p);
   detail::Rng rng(o.seed);
-  Ctx ctx{p, ti, legs, rng, o, res.stats, stop};
+  Estimates est(p, ti, o);
+  Ctx ctx{p, ti, legs, rng, o, res.stats, stop, est.fallback()};
   detail::Solution cur;
   cur.seq = start.sequences;
   cur.selected.assign(static_cast<std::size_t>(p.atom_count()), 0);
@@ -235,7 +283,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   cur.start = t0.start;
   detail::Solution best = cur;
 
-  Weights wt;
+  Weights<kOps> wt;
   wt.w.fill(1);
   wt.w[kExactOp] = wt.w[kExactAltOp] = kExactWeight;
   if (ti.alts().empty()) wt.w[static_cast<std::size_t>(Removal::Alternative)] = 0;
@@ -268,6 +316,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
       // Stagnated with time left: again from the best plan, kicked, with
       // the threshold as wide as after a new best.
       ++futile;
+      ctx.waits = est.fallback();
       cur = kicked(ctx, best, placed_in(best));
       placed = placed_in(cur);
       rank_fresh = false;
@@ -289,6 +338,8 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
     ++res.stats.iterations;
     const int op = wt.pick(rng);
     ++wt.uses[static_cast<std::size_t>(op)];
+    const bool greedy = op != kExactOp && op != kExactAltOp;
+    ctx.waits = greedy ? est.pick(rng) : est.fallback();
     if (!rank_fresh) {
       rank = detail::global_order(cur, ti);
       rank_fresh = true;
@@ -334,9 +385,13 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         rank_fresh = false;
         ++res.stats.accepted;
         wt.score[static_cast<std::size_t>(op)] += score;
+        est.credit(greedy, score);
       }
     }
-    if ((it + 1) % kSegment == 0) wt.update();
+    if ((it + 1) % kSegment == 0) {
+      wt.update();
+      est.update();
+    }
   }
   res.best.sequences = best.seq;
   res.cost = best.cost;

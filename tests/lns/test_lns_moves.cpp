@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "lns_test_util.hpp"
 #include "parts.hpp"
@@ -78,4 +79,49 @@ TEST_CASE("lns critical removal: the late chain and its neighbours, put back int
     CHECK(with_last > 0);
     CHECK(timed > 0);
   }
+}
+
+// The waits estimate follows a delay to the objectives on other vehicles
+// that wait for the freed one. B (v2) waits for A through `.`; A is freed
+// from v3. Appended to v1 after X it adds least to v1's route, but ends
+// late and delays B, so v2; before X it delays nothing and ends v1 only a
+// little later. Travel and task time alone cannot tell the two apart by B.
+TEST_CASE("lns insertion: the waits estimate counts the delay of what waits on another vehicle") {
+  auto in = testing::make_instance(
+      R"([{"id": "v1", "position": [0, 0], "speed": 10},
+          {"id": "v2", "position": [2000, 0], "speed": 10},
+          {"id": "v3", "position": [1000, 0], "speed": 10}])",
+      R"([{"id": "A", "position": [100, 0], "duration": 10},
+          {"id": "B", "position": [2000, 0], "duration": 800},
+          {"id": "X", "position": [0, 0], "duration": 500}])",
+      "A . B@v2 || X@v1", mission::CostKind::Minmax);
+  const schedule::Problem& p = in.problem;
+  lns::detail::TermIndex ti(p.term, p.atom_count());
+  lns::detail::Legs legs(p);
+  const int a = 0, b = 1, x = 2;
+  Solution s;
+  s.seq = {{{x, 0}}, {{b, 0}}, {{a, 0}}};
+  s.selected = {1, 1, 1};
+  const auto t = schedule::earliest_timing(p, schedule::Assignment{s.seq});
+  REQUIRE(t.feasible);
+  CHECK(t.cost == Approx(900));  // A ends at 100 on v3, B runs from 100 to 900
+  s.cost = t.cost;
+  s.start = t.start;
+  const std::vector<double> rank = lns::detail::global_order(s, ti);
+  s.seq[2].clear();  // A freed
+  auto repaired = [&](bool waits) {
+    Solution c = s;
+    REQUIRE(lns::detail::insert_atoms(p, {a}, c, ti, legs, rank, nullptr, waits));
+    const auto timed = schedule::earliest_timing(p, schedule::Assignment{c.seq});
+    REQUIRE(timed.feasible);
+    return std::make_pair(c.seq[0], timed.cost);
+  };
+  const auto [with, with_cost] = repaired(true);
+  REQUIRE(with.size() == 2);
+  CHECK(with[0].atom == a);           // before X: A ends at 20
+  CHECK(with_cost == Approx(820));    // B from 20 to 820, X from 30 to 530
+  const auto [plain, plain_cost] = repaired(false);
+  REQUIRE(plain.size() == 2);
+  CHECK(plain[1].atom == a);          // after X: A ends at 520
+  CHECK(plain_cost == Approx(1320));  // B from 520 to 1320
 }

@@ -39,8 +39,11 @@ struct LnsOptions {
   // Candidates the exact repair times at most, per repair.
   long long exact_leaves = 40;
   // The greedy repair estimates with the waits of the plan's last timing
-  // (docs/algorithms.md), not by travel and task time alone.
-  bool waits = false;
+  // (docs/algorithms.md), not by travel and task time alone. Unset: each
+  // greedy round draws one of the two by adaptive weights where the term
+  // makes objectives wait for others (an `S`, a `~`, a `.` under completion
+  // order), and uses travel and task time elsewhere.
+  std::optional<bool> waits;
 };
 
 // One new best plan: when (wall clock, from the solve's start), after how
