@@ -19,7 +19,6 @@ struct Slot {
   double best = kInf, second = kInf;
   int pos = -1, option = 0;
   double rank = 0;   // the rank it takes there
-  double delta = 0;  // the estimated growth of the vehicle's completion there, without noise
   double start = 0;  // the estimated start there
 };
 
@@ -80,11 +79,13 @@ class Times {
     t_[static_cast<std::size_t>(atom)] = at;
     tl_[static_cast<std::size_t>(v)] = build(v);
   }
-  // An objective of one synchronized start moved: the others start with it.
-  void delay(int v, int atom, double at) {
-    if (!(t_[static_cast<std::size_t>(atom)] < at)) return;
+  // A placed atom on v starts no earlier than `at` (it starts with, or
+  // waits for, one just placed); whether it moved.
+  bool delay(int v, int atom, double at) {
+    if (!(t_[static_cast<std::size_t>(atom)] < at)) return false;
     t_[static_cast<std::size_t>(atom)] = at;
     tl_[static_cast<std::size_t>(v)] = build(v);
+    return true;
   }
 
  private:
@@ -288,7 +289,7 @@ Slot best_slot(int atom, int v, const Window& w, const Solution& s, const std::v
       const double k = value + noise();
       if (k < out.best) {
         out.second = out.best;
-        out = {k, out.second, pos, c.option, at, grow, sx};
+        out = {k, out.second, pos, c.option, at, sx};
       } else if (k < out.second) {
         out.second = k;
       }
@@ -300,11 +301,12 @@ Slot best_slot(int atom, int v, const Window& w, const Solution& s, const std::v
 // Narrows w by the ranked atom y (the term before or after `atom`);
 // whether it changed.
 bool narrow(Window& w, int atom, int y, double ry, const TermIndex& ti) {
-  if (ti.before(y, atom) && ry > w.lo) {
+  const int o = ti.order(y, atom);
+  if (o > 0 && ry > w.lo) {
     w.lo = ry;
     return true;
   }
-  if (ti.before(atom, y) && ry < w.hi) {
+  if (o < 0 && ry < w.hi) {
     w.hi = ry;
     return true;
   }
@@ -431,9 +433,7 @@ class Insertion {
   }
   void delay(int y, double at, std::vector<char>& moved) {
     const int u = times_.vehicle_of(y);
-    if (u < 0 || !(times_.start_of(y) < at)) return;
-    times_.delay(u, y, at);
-    moved[static_cast<std::size_t>(u)] = 1;
+    if (times_.delay(u, y, at)) moved[static_cast<std::size_t>(u)] = 1;
   }
   // Freed atom i after `atom` was placed (starting at `start`, ending at
   // `end`): its release and the placed atoms waiting for it; whether its
