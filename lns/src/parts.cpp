@@ -41,7 +41,7 @@ double Rng::unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 // ------------------------------------------------------------ TermIndex
 
-TermIndex::TermIndex(const spec::Term& t, int atoms)
+TermIndex::TermIndex(const spec::Term& t, int atoms, bool table)
     : joint_(static_cast<std::size_t>(atoms), -1), path_(static_cast<std::size_t>(atoms)) {
   std::vector<std::pair<int, int>> path;
   index(t, path);
@@ -59,6 +59,42 @@ TermIndex::TermIndex(const spec::Term& t, int atoms)
       ++blocks;
     }
   }
+  if (table) fill_codes();
+}
+
+namespace {
+signed char op_code(spec::Op op) {
+  return op == spec::Op::Seq ? 1 : op == spec::Op::Sync ? 2 : op == spec::Op::StartAfter ? 3 : 0;
+}
+}  // namespace
+
+void TermIndex::fill_codes() {
+  n_ = static_cast<int>(path_.size());
+  if (n_ > kTableAtoms) return;
+  // The spans are the atoms' numbers in term order, so each pair parts at
+  // exactly one node: the kids of a `.`, `S` or `~` give every later kid's
+  // atoms their order against an earlier kid's.
+  int next = 0;  // nodes_ is in preorder: its atoms must come 0, 1, 2, ...
+  for (const NodeSpan& s : nodes_)
+    if (s.op == spec::Op::Atom && s.lo != next++) return;
+  code_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), 0);
+  for (const NodeSpan& s : seqs_) {
+    const signed char c = op_code(s.op);
+    for (std::size_t k = 0; k + 1 < s.kid_lo.size(); ++k)
+      for (int x = s.kid_lo[k]; x < s.kid_lo[k + 1]; ++x)
+        for (int y = s.kid_lo[k + 1]; y < s.hi; ++y) {
+          code_[static_cast<std::size_t>(x) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(y)] = c;
+          code_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)] =
+              static_cast<signed char>(-c);
+        }
+  }
+}
+
+int TermIndex::split_code(int x, int y) const {
+  const auto [node, kx, ky] = split(x, y);
+  if (node < 0) return 0;
+  const int c = op_code(nodes_[static_cast<std::size_t>(node)].op);
+  return kx < ky ? c : -c;
 }
 
 int TermIndex::index(const spec::Term& t, std::vector<std::pair<int, int>>& path) {
@@ -100,21 +136,11 @@ std::tuple<int, int, int> TermIndex::split(int x, int y) const {
 
 bool TermIndex::before(int x, int y) const { return order(x, y) > 0; }
 
-int TermIndex::order(int x, int y) const {
-  const auto [node, kx, ky] = split(x, y);
-  if (node < 0) return 0;
-  const spec::Op op = nodes_[static_cast<std::size_t>(node)].op;
-  if (op != spec::Op::Seq && op != spec::Op::Sync && op != spec::Op::StartAfter) return 0;
-  return kx < ky ? 1 : -1;
-}
-
 bool TermIndex::must_end_before(int x, int y, bool completion) const {
-  const auto [node, kx, ky] = split(x, y);
-  if (node < 0) return false;
-  const spec::Op op = nodes_[static_cast<std::size_t>(node)].op;
   // `~` is left out: its later operand waits only for the first start of
   // the earlier one, so one atom of each may be flown in either order.
-  return (op == spec::Op::Sync || (completion && op == spec::Op::Seq)) && kx < ky;
+  const int c = code(x, y);
+  return c == 2 || (completion && c == 1);
 }
 
 bool TermIndex::selections(const spec::Term& t, std::size_t cap, std::size_t max_atoms,

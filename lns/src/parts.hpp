@@ -42,13 +42,18 @@ struct NodeSpan {
 
 class TermIndex {
  public:
-  explicit TermIndex(const spec::Term& t, int atoms);
+  // table: fill the pair table (code_); false only for the tests that
+  // check it against the paths.
+  explicit TermIndex(const spec::Term& t, int atoms, bool table = true);
   // Whether a vehicle flying both must fly x before y: they sit in
   // different operands of a `.`, `S` or `~`, x's first (a vehicle cannot
   // start y after x has started or ended while flying y first).
   bool before(int x, int y) const;
   // 1: before(x, y); -1: before(y, x); 0: neither (one split of the paths).
-  int order(int x, int y) const;
+  int order(int x, int y) const {
+    const int c = code(x, y);
+    return c > 0 ? 1 : c < 0 ? -1 : 0;
+  }
   // Whether x must end before y starts: different operands of an `S`, or
   // of a `.` under completion semantics (`completion`), x's first. Then a
   // vehicle flying y before x has no timing when either has a positive
@@ -72,6 +77,20 @@ class TermIndex {
   // The node where the paths to x and y part, with x's and y's kids there
   // (node -1: one is below the other, or x == y).
   std::tuple<int, int, int> split(int x, int y) const;
+  // The order of a pair without walking paths: code_[x * n + y] is the op
+  // where x and y part when it orders them (1 `.`, 2 `S`, 3 `~`), negative
+  // when y's operand comes first, 0 otherwise. The repairs ask it for every
+  // freed atom against every placed one; filled once, n^2 bytes, so only
+  // up to kTableAtoms atoms (beyond that, split()).
+  static constexpr int kTableAtoms = 4096;
+  void fill_codes();
+  int code(int x, int y) const {
+    if (code_.empty()) return split_code(x, y);
+    return code_[static_cast<std::size_t>(x) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(y)];
+  }
+  int split_code(int x, int y) const;
+  int n_ = 0;
+  std::vector<signed char> code_;
   std::vector<NodeSpan> nodes_;
   std::vector<NodeSpan> alts_, seqs_;
   std::vector<int> joint_;

@@ -5,6 +5,7 @@
 // ends last is among them; and the greedy repair puts them back into a
 // plan that schedule::earliest_timing times.
 #include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "spaplan/bnb/planners.hpp"
 #include "spaplan/schedule/timing.hpp"
 #include "spaplan/testing/instances.hpp"
+#include "spaplan/testing/random_specs.hpp"
 
 using namespace spaplan;
 using lns::detail::Removal;
@@ -124,4 +126,39 @@ TEST_CASE("lns insertion: the waits estimate counts the delay of what waits on a
   REQUIRE(plain.size() == 2);
   CHECK(plain[1].atom == a);          // after X: A ends at 520
   CHECK(plain_cost == Approx(1320));  // B from 520 to 1320
+}
+
+namespace {
+
+// Every pair's order and must-end-before, by the pair table and by the
+// paths: the first pair where they differ ("" when none).
+std::string differ(const schedule::Problem& p) {
+  const lns::detail::TermIndex table(p.term, p.atom_count()), paths(p.term, p.atom_count(), false);
+  for (int x = 0; x < p.atom_count(); ++x)
+    for (int y = 0; y < p.atom_count(); ++y) {
+      bool same = table.order(x, y) == paths.order(x, y) && table.before(x, y) == paths.before(x, y);
+      for (bool completion : {false, true})
+        same = same && table.must_end_before(x, y, completion) == paths.must_end_before(x, y, completion);
+      if (!same) return std::to_string(x) + ", " + std::to_string(y);
+    }
+  return "";
+}
+
+}  // namespace
+
+// TermIndex answers order questions from a table of every pair filled once
+// (lns/src/parts.cpp); the walk down the two atoms' paths is the reference.
+TEST_CASE("lns term index: the pair table agrees with the paths") {
+  rc::prop("random terms with + || . S ~ and windows", [] {
+    const auto r = *testing::gen_random_spec(12, *rc::gen::arbitrary<bool>());
+    RC_LOG() << r.spec << "\n";
+    const testing::Instance in =
+        testing::make_instance(r.vehicles, r.tasks, r.spec, mission::CostKind::Minmax, mission::DotSemantics::Completion);
+    RC_ASSERT(differ(in.problem) == "");
+  });
+  for (const char* family : {"parallel", "chain", "sync", "mixed"}) {
+    INFO(family);
+    const auto in = testing::instance_from_scenario(bench::generate({family, 4, 40, 3}), mission::CostKind::Minmax);
+    CHECK(differ(in.problem) == "");
+  }
 }
