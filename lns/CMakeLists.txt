@@ -7,6 +7,8 @@ spaplan_add_library(lns
   src/insert.cpp
   src/exact.cpp
   src/search.cpp
+  src/portfolio.cpp
   src/lns_planner.cpp
 )
-target_link_libraries(spaplan_lns PUBLIC spaplan::schedule PRIVATE spaplan::bnb)
+find_package(Threads REQUIRED)
+target_link_libraries(spaplan_lns PUBLIC spaplan::schedule PRIVATE spaplan::bnb Threads::Threads)

@@ -25,6 +25,7 @@ void lns_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& 
   }
   const lns::LnsResult r = lns::improve(p, *best, o, stop);
   stats["lns_rounds"] = r.stats.iterations;
+  stats["lns_threads"] = r.stats.threads;
   stats["lns_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double tol = 1e-9 * std::max(1.0, std::abs(timing->cost));
   if (r.cost < timing->cost - tol) {
@@ -42,7 +43,8 @@ void lns_stage(const schedule::Problem& p, std::optional<schedule::Assignment>& 
 std::vector<schedule::StatSpec> lns_stat_specs() {
   using schedule::StatKind;
   return {{"lns_cost", StatKind::Number, "cost of the incumbent after the lns stage"},
-          {"lns_rounds", StatKind::Count, "destroy-and-repair rounds of the lns stage"},
+          {"lns_rounds", StatKind::Count, "destroy-and-repair rounds of the lns stage (of all its searches)"},
+          {"lns_threads", StatKind::Count, "searches the lns stage ran at once (under a time limit: the machine's cores, at most 4)"},
           {"lns_seconds", StatKind::Seconds, "time in the lns stage"}};
 }
 

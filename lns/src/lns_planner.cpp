@@ -61,6 +61,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
   }
   if (auto n = o.values.get_int("lns_exact")) lo.exact_size = static_cast<int>(*n);
   if (auto n = o.values.get_int("lns_waits")) lo.waits = *n != 0;  // else improve() decides
+  if (auto n = o.values.get_int("lns_threads")) lo.threads = static_cast<int>(*n);  // else improve() decides
   // A dive the stop cut short keeps its status; its plan is still improved
   // only if time is left (improve polls the same stop).
   lo.lower_bound = start.lower_bound;
@@ -85,7 +86,7 @@ schedule::SolveResult LnsPlanner::solve(const schedule::Problem& p, const schedu
                                 {"met_bound", r.met_bound},         {"exact_repairs", r.stats.exact},
                                 {"exact_complete", r.stats.exact_complete}, {"exact_better", r.stats.exact_better},
                                 {"exact_timed", r.stats.exact_timed}, {"exact_nodes", r.stats.exact_nodes},
-                                {"restarts", r.stats.restarts},
+                                {"restarts", r.stats.restarts},     {"threads", r.stats.threads},
                                 {"trajectory", rounds},
                                 {"trajectory_seconds", when},
                                 {"seconds_to_1pct", seconds_to_within(r.stats.trajectory, 0.01)}};
@@ -108,6 +109,8 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
                        "lns: freed sets of up to this many objectives may be re-inserted exactly (0: greedy repair only)"});
   s.options.push_back({"lns_waits", "--lns-waits", schedule::OptionType::Int, {}, 0.0, 1.0, "none",
                        "lns: the greedy repair's estimate: 1: with the waits of the last timing and the delays a place causes on other vehicles; 0: travel and task time (unset: each round draws one by adaptive weights where the term makes objectives wait, through an S, a ~ or a . under completion order; elsewhere 0)"});
+  s.options.push_back({"lns_threads", "--lns-threads", schedule::OptionType::Int, {}, 1.0, 64.0, "none",
+                       "lns: searches run at once, each from the greedy plan with its own seed (the first with --seed), the cheapest plan kept; under a round or node budget each runs all of it, so the plan is the same on every run (unset: under --time-limit the machine's cores, at most 4; else 1)"});
   using schedule::StatKind;
   s.stats = {{"iterations", StatKind::Count, "lns: rounds run"},
              {"improved", StatKind::Count, "lns: rounds that found a new best plan"},
@@ -124,6 +127,7 @@ schedule::PlannerSpecs LnsPlanner::specs() const {
              {"exact_timed", StatKind::Count, "lns: candidates the exact repairs timed"},
              {"exact_nodes", StatKind::Count, "lns: placements the exact repairs looked at"},
              {"restarts", StatKind::Count, "lns: restarts from the best plan after stagnation (under a time limit)"},
+             {"threads", StatKind::Count, "lns: searches run at once (the counts above are their sums)"},
              {"trajectory", StatKind::List, "lns: [round, cost] of the starting plan and of every new best plan"},
              {"trajectory_seconds", StatKind::Seconds, "lns: when each entry of trajectory was found (list)"},
              {"seconds_to_1pct", StatKind::Seconds, "lns: time to the first plan within 1% of the final one"}};

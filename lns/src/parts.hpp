@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "spaplan/lns/lns.hpp"
 #include "spaplan/schedule/planner.hpp"
 #include "spaplan/schedule/problem.hpp"
 #include "spaplan/schedule/timing.hpp"
@@ -187,5 +188,9 @@ ExactOutcome exact_insert(const schedule::Problem& p, const std::vector<int>& at
 // The atoms of a running `+` (chosen with rng) taken out and unselected;
 // null when no `+` runs. The caller selects a branch again.
 const NodeSpan* free_alternative(Solution& s, const TermIndex& ti, Rng& rng);
+
+// One search (lns/src/search.cpp): improve() with one thread.
+LnsResult improve_one(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
+                      const schedule::Termination& stop);
 
 }  // namespace spaplan::lns::detail

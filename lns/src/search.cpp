@@ -252,8 +252,8 @@ class Estimates {
 
 }  // namespace
 
-LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
-                  const schedule::Termination& stop) {
+LnsResult detail::improve_one(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
+                              const schedule::Termination& stop) {
   LnsResult res;
   res.best = start;
   const schedule::Timing t0 = schedule::earliest_timing(p, start);

@@ -101,6 +101,52 @@ TEST_CASE("lns: the same seed and budget give the same plan") {
   }
 }
 
+TEST_CASE("lns: several searches at once give the same plan under a budget, never costlier than the first alone") {
+  lns::LnsPlanner planner;
+  for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
+    auto in = generated(family, 4, 24, 3, mission::CostKind::Minmax);
+    INFO(family);
+    auto solve = [&](long long threads, const schedule::Termination& stop) {
+      schedule::SolveOptions o;
+      o.values.set("seed", 7);
+      o.values.set("lns_threads", threads);
+      return planner.solve(in.problem, o, stop);
+    };
+    // A node limit (restarts included) and a round budget.
+    const auto one = solve(1, schedule::Termination::node_limit(3000));
+    const auto a = solve(3, schedule::Termination::node_limit(3000));
+    const auto b = solve(3, schedule::Termination::node_limit(3000));
+    REQUIRE(one.plan);
+    REQUIRE(a.plan);
+    REQUIRE(b.plan);
+    CHECK(without_clock(*a.plan) == without_clock(*b.plan));
+    CHECK(a.plan->cost <= one.plan->cost + 1e-9);
+    CHECK(a.plan->stats["threads"].get<long long>() == 3);
+    CHECK(one.plan->stats["threads"].get<long long>() == 1);
+    if (a.status != Status::Optimal) CHECK(a.plan->stats["iterations"].get<long long>() == 3 * 3000);
+    CHECK(schedule::verify(in.problem, *a.plan).empty());
+    // The trajectory: from the greedy plan down to the plan returned.
+    const auto& t = a.plan->stats["trajectory"];
+    REQUIRE(t.size() >= 1);
+    CHECK(t.front()[1].get<double>() == Approx(a.plan->stats["start_cost"].get<double>()));
+    CHECK(t.back()[1].get<double>() == Approx(a.plan->cost));
+    schedule::SolveOptions budget;
+    budget.values.set("lns_iterations", 400);
+    budget.values.set("lns_threads", 2);
+    const auto c = planner.solve(in.problem, budget, schedule::Termination());
+    const auto d = planner.solve(in.problem, budget, schedule::Termination());
+    REQUIRE(c.plan);
+    REQUIRE(d.plan);
+    CHECK(without_clock(*c.plan) == without_clock(*d.plan));
+    // Under a time limit (unset: the machine's cores): a verified plan.
+    const auto timed = planner.solve(in.problem, {}, schedule::Termination::time_limit(0.3));
+    REQUIRE(timed.plan);
+    CHECK(timed.plan->stats["threads"].get<long long>() >= 1);
+    CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
+    CHECK(schedule::verify(in.problem, *timed.plan).empty());
+  }
+}
+
 TEST_CASE("lns: improves on the greedy plan of larger instances") {
   // Not a fixed figure: only that it never loses and, summed over the
   // families, gains (the greedy dive is far from the optimum at this size).

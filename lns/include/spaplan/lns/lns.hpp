@@ -44,6 +44,12 @@ struct LnsOptions {
   // makes objectives wait for others (an `S`, a `~`, a `.` under completion
   // order), and uses travel and task time elsewhere.
   std::optional<bool> waits;
+  // Searches run at once, each from `start` with its own seed (the first
+  // with `seed`), the cheapest plan kept (ties: the lowest worker).
+  // Under a round budget or node limit each runs it out, so the plan is
+  // the same on every run. Unset: under a time limit the machine's cores
+  // (at most 4), else 1.
+  std::optional<int> threads;
 };
 
 // One new best plan: when (wall clock, from the solve's start), after how
@@ -67,6 +73,7 @@ struct LnsStats {
   long long exact_timed = 0;     // candidates the exact repairs timed
   long long exact_nodes = 0;     // placements the exact repairs looked at
   long long restarts = 0;        // restarts after stagnation (LnsOptions::restart)
+  int threads = 1;               // searches run at once (LnsOptions::threads); the counts are their sums
   std::vector<TrajectoryPoint> trajectory;  // every new best plan, in order
 };
 
@@ -98,8 +105,11 @@ double seconds_to_within(const std::vector<TrajectoryPoint>& t, double fraction)
 // Improves `start` (a plan of p: its atoms a selection of the term, timed
 // feasible by schedule::earliest_timing). Never returns a plan costlier
 // than `start`; the same inputs, options and budget give the same plan.
+// With several threads (LnsOptions::threads), the cheapest of their runs.
 LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
                   const schedule::Termination& stop);
+// The searches improve() runs at once under `stop`.
+int lns_threads(const LnsOptions& o, const schedule::Termination& stop);
 
 // `--method lns`: the greedy dive, then improve(); status feasible (or the
 // stop's status; optimal only when the plan meets the bound),
