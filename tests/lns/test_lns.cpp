@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "spaplan/bench/generator.hpp"
@@ -101,49 +103,78 @@ TEST_CASE("lns: the same seed and budget give the same plan") {
   }
 }
 
-TEST_CASE("lns: several searches at once give the same plan under a budget, never costlier than the first alone") {
+namespace {
+
+// Several searches at once on p: under a node limit and a round budget the
+// same plan on every run, never costlier than the first search alone (it is
+// the one-thread run), the counts summed; under a time limit a verified plan.
+void check_threads(const schedule::Problem& p) {
   lns::LnsPlanner planner;
-  for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
-    auto in = generated(family, 4, 24, 3, mission::CostKind::Minmax);
-    INFO(family);
-    auto solve = [&](long long threads, const schedule::Termination& stop) {
-      schedule::SolveOptions o;
-      o.values.set("seed", 7);
-      o.values.set("lns_threads", threads);
-      return planner.solve(in.problem, o, stop);
-    };
-    // A node limit (restarts included) and a round budget.
-    const auto one = solve(1, schedule::Termination::node_limit(3000));
-    const auto a = solve(3, schedule::Termination::node_limit(3000));
-    const auto b = solve(3, schedule::Termination::node_limit(3000));
-    REQUIRE(one.plan);
-    REQUIRE(a.plan);
-    REQUIRE(b.plan);
-    CHECK(without_clock(*a.plan) == without_clock(*b.plan));
-    CHECK(a.plan->cost <= one.plan->cost + 1e-9);
-    CHECK(a.plan->stats["threads"].get<long long>() == 3);
-    CHECK(one.plan->stats["threads"].get<long long>() == 1);
-    if (a.status != Status::Optimal) CHECK(a.plan->stats["iterations"].get<long long>() == 3 * 3000);
-    CHECK(schedule::verify(in.problem, *a.plan).empty());
-    // The trajectory: from the greedy plan down to the plan returned.
-    const auto& t = a.plan->stats["trajectory"];
-    REQUIRE(t.size() >= 1);
-    CHECK(t.front()[1].get<double>() == Approx(a.plan->stats["start_cost"].get<double>()));
-    CHECK(t.back()[1].get<double>() == Approx(a.plan->cost));
-    schedule::SolveOptions budget;
-    budget.values.set("lns_iterations", 400);
-    budget.values.set("lns_threads", 2);
-    const auto c = planner.solve(in.problem, budget, schedule::Termination());
-    const auto d = planner.solve(in.problem, budget, schedule::Termination());
-    REQUIRE(c.plan);
-    REQUIRE(d.plan);
-    CHECK(without_clock(*c.plan) == without_clock(*d.plan));
-    // Under a time limit (unset: the machine's cores): a verified plan.
-    const auto timed = planner.solve(in.problem, {}, schedule::Termination::time_limit(0.3));
-    REQUIRE(timed.plan);
-    CHECK(timed.plan->stats["threads"].get<long long>() >= 1);
-    CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
-    CHECK(schedule::verify(in.problem, *timed.plan).empty());
+  auto solve = [&](long long threads, const schedule::Termination& stop) {
+    schedule::SolveOptions o;
+    o.values.set("seed", 7);
+    o.values.set("lns_threads", threads);
+    return planner.solve(p, o, stop);
+  };
+  const auto one = solve(1, schedule::Termination::node_limit(3000));
+  const auto a = solve(3, schedule::Termination::node_limit(3000));
+  const auto b = solve(3, schedule::Termination::node_limit(3000));
+  REQUIRE(one.plan);
+  REQUIRE(a.plan);
+  REQUIRE(b.plan);
+  CHECK(without_clock(*a.plan) == without_clock(*b.plan));
+  CHECK(a.plan->cost <= one.plan->cost + 1e-9);
+  CHECK(a.plan->stats["threads"].get<long long>() == 3);
+  CHECK(one.plan->stats["threads"].get<long long>() == 1);
+  if (a.status != Status::Optimal) CHECK(a.plan->stats["iterations"].get<long long>() == 3 * 3000);
+  CHECK(schedule::verify(p, *a.plan).empty());
+  // The trajectory: from the greedy plan down to the plan returned.
+  const auto& t = a.plan->stats["trajectory"];
+  REQUIRE(t.size() >= 1);
+  CHECK(t.front()[1].get<double>() == Approx(a.plan->stats["start_cost"].get<double>()));
+  CHECK(t.back()[1].get<double>() == Approx(a.plan->cost));
+  schedule::SolveOptions budget;
+  budget.values.set("lns_iterations", 400);
+  budget.values.set("lns_threads", 2);
+  const auto c = planner.solve(p, budget, schedule::Termination());
+  const auto d = planner.solve(p, budget, schedule::Termination());
+  REQUIRE(c.plan);
+  REQUIRE(d.plan);
+  CHECK(without_clock(*c.plan) == without_clock(*d.plan));
+  // Under a time limit (unset: the machine's cores): a verified plan.
+  const auto timed = planner.solve(p, {}, schedule::Termination::time_limit(0.3));
+  REQUIRE(timed.plan);
+  CHECK(timed.plan->stats["threads"].get<long long>() >= 1);
+  CHECK(timed.plan->cost <= timed.plan->stats["start_cost"].get<double>() + 1e-9);
+  CHECK(schedule::verify(p, *timed.plan).empty());
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("lns: several searches at once give the same plan under a budget, never costlier than the first alone") {
+  SECTION("the four families") {
+    for (const char* family : {"parallel", "chain", "mixed", "sync"}) {
+      INFO(family);
+      check_threads(generated(family, 4, 24, 3, mission::CostKind::Minmax).problem);
+    }
+  }
+  // The travel models whose legs each search computes and keeps in its own
+  // memo: keep-out routing (the tutorial's zone) and Dubins paths.
+  SECTION("keep-out zones") {
+    const std::string text = read_file(std::string(SPAPLAN_SOURCE_DIR) + "/scenarios/tutorial/avalanche.json");
+    check_threads(testing::instance_from_json(text, mission::CostKind::Minmax).problem);
+  }
+  SECTION("Dubins travel") {
+    auto j = nlohmann::json::parse(testing::random_scenario_json(3, 3, 6, mission::CostKind::Minmax, true));
+    j["travel"] = "dubins";
+    check_threads(testing::instance_from_json(j.dump(), mission::CostKind::Minmax).problem);
   }
 }
 
