@@ -4,6 +4,7 @@
 // the removal and insertion moves.
 #pragma once
 
+#include <atomic>
 #include <limits>
 #include <cstdint>
 #include <tuple>
@@ -189,8 +190,10 @@ ExactOutcome exact_insert(const schedule::Problem& p, const std::vector<int>& at
 // null when no `+` runs. The caller selects a branch again.
 const NodeSpan* free_alternative(Solution& s, const TermIndex& ti, Rng& rng);
 
-// One search (lns/src/search.cpp): improve() with one thread.
+// One search (lns/src/search.cpp): improve() with one thread. `met`: set
+// when its plan meets LnsOptions::lower_bound, and its rounds end when it
+// is set (by another search: nothing can beat such a plan).
 LnsResult improve_one(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
-                      const schedule::Termination& stop);
+                      const schedule::Termination& stop, std::atomic<bool>* met = nullptr);
 
 }  // namespace spaplan::lns::detail

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <system_error>
 #include <thread>
 
@@ -109,6 +110,10 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   // worker (an interrupt, the clock).
   std::atomic<bool> halt{false};
   const std::optional<long long> nodes = stop.nodes_allowed();
+  // Without a round budget a plan at the bound ends every search (under a
+  // budget each runs on, so that the counts stay the same on every run).
+  std::atomic<bool> met{false};
+  std::atomic<bool>* at_bound = !nodes && o.iterations == std::numeric_limits<long long>::max() ? &met : nullptr;
   const std::optional<double> left = stop.time_left();
   const double spawned = stop.elapsed();  // the others' clocks start here
   std::vector<LnsResult> runs(static_cast<std::size_t>(n));
@@ -124,7 +129,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
         ok.seed = worker_seed(o.seed, k);
         LnsResult& r = runs[static_cast<std::size_t>(k)];
         try {
-          r = detail::improve_one(p, start, ok, theirs);
+          r = detail::improve_one(p, start, ok, theirs, at_bound);
         } catch (...) {
           // Out of memory, say: rethrown to the caller after the join, as
           // one search would have thrown it.
@@ -139,7 +144,7 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   }
   runs.resize(workers.size() + 1);
   try {
-    runs[0] = detail::improve_one(p, start, o, stop);
+    runs[0] = detail::improve_one(p, start, o, stop, at_bound);
   } catch (...) {
     halt = true;
     for (std::thread& w : workers) w.join();
@@ -148,7 +153,6 @@ LnsResult improve(const schedule::Problem& p, const schedule::Assignment& start,
   // Under a round budget the others run theirs out (the result must not
   // depend on which thread ends first); otherwise the first's end is theirs.
   if (runs[0].stopped && stop.reason() != schedule::Status::NodeLimit) halt = true;
-  if (runs[0].met_bound) halt = true;
   for (std::thread& w : workers) w.join();
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);

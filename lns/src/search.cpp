@@ -3,6 +3,7 @@
 // "Large neighbourhood search (lns)").
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -253,7 +254,7 @@ class Estimates {
 }  // namespace
 
 LnsResult detail::improve_one(const schedule::Problem& p, const schedule::Assignment& start, const LnsOptions& o,
-                              const schedule::Termination& stop) {
+                              const schedule::Termination& stop, std::atomic<bool>* met) {
   LnsResult res;
   res.best = start;
   const schedule::Timing t0 = schedule::earliest_timing(p, start);
@@ -309,8 +310,10 @@ LnsResult detail::improve_one(const schedule::Problem& p, const schedule::Assign
   for (long long it = 0; it < o.iterations && !res.met_bound; ++it) {
     if (meets_bound(best.cost)) {
       res.met_bound = true;
+      if (met) *met = true;
       break;
     }
+    if (met && met->load(std::memory_order_relaxed)) break;  // another search met the bound
     if (o.stagnation > 0 && it - last_best >= o.stagnation) {
       if (!o.restart || settled(it)) break;
       // Stagnated with time left: again from the best plan, kicked, with
