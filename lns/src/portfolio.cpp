@@ -1,6 +1,6 @@
 // Several searches at once (LnsOptions::threads): independent runs of the
 // one search from the same plan with different seeds, the best plan of
-// them kept (docs/algorithms.md, "Large neighbourhood search (lns)").
+// them kept (docs/algorithms.md, "Several searches at once").
 // Runs of one search from one plan differ mostly by where their seed
 // leads them (docs/results.md, session 15), so a second core is best spent
 // on a second seed.
