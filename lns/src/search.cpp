@@ -74,10 +74,12 @@ struct Weights {
   }
 };
 
-// How many objectives a round removes: between 2 and a quarter of the plan
-// (at most 60), uniformly; for an exact repair, between 2 and its size.
+// How many objectives a round removes: between 2 and a quarter of the plan,
+// but up to 8 on a small plan (all of it below 8; at most 60), uniformly;
+// for an exact repair, between 2 and its size. (Up to 4 of 8 objectives
+// could not reach plans that move most of them: docs/results.md, session 15.)
 int removal_size(int placed, detail::Rng& rng) {
-  const int hi = std::max(1, std::min(60, std::max(4, placed / 4)));
+  const int hi = std::max(1, std::min(60, std::max(std::min(placed, 8), placed / 4)));
   const int lo = std::min(2, hi);
   return lo + rng.below(hi - lo + 1);
 }
